@@ -1,0 +1,3 @@
+add_subdirectory(map)
+add_subdirectory(planner)
+add_subdirectory(sim)

@@ -1,0 +1,8 @@
+# Simulation core: true world geometry and a ray-cast depth sensor (later: drone dynamics,
+# scenarios). Shared by the benchmarks, the experiment, the server and the drone simulator.
+add_library(flockxr_sim
+  core/world.cpp
+  core/depth_sensor.cpp)
+add_library(flockxr::sim ALIAS flockxr_sim)
+target_include_directories(flockxr_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(flockxr_sim PUBLIC Eigen3::Eigen PRIVATE flockxr::options)

@@ -1,0 +1,15 @@
+# Unit tests of the pure cores: one doctest binary per core, discovered by ctest.
+add_library(flockxr_doctest_main STATIC doctest_main.cpp)
+target_link_libraries(flockxr_doctest_main PUBLIC doctest::doctest PRIVATE flockxr::options)
+
+add_library(flockxr_test_support STATIC support/clouds.cpp support/scans.cpp)
+target_include_directories(flockxr_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(flockxr_test_support PUBLIC flockxr::map flockxr::sim PRIVATE flockxr::options)
+
+add_executable(flockxr_map_tests map/occupancy_map_test.cpp map/change_journal_test.cpp map/distance_field_test.cpp)
+target_link_libraries(flockxr_map_tests PRIVATE flockxr::map flockxr_test_support flockxr_doctest_main flockxr::options)
+doctest_discover_tests(flockxr_map_tests TEST_PREFIX "map: ")
+
+add_executable(flockxr_planner_tests planner/primitive_test.cpp planner/heuristic_test.cpp planner/planner_test.cpp)
+target_link_libraries(flockxr_planner_tests PRIVATE flockxr::planner flockxr_test_support flockxr_doctest_main flockxr::options)
+doctest_discover_tests(flockxr_planner_tests TEST_PREFIX "planner: ")

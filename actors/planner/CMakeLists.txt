@@ -4,6 +4,7 @@ add_library(flockxr_planner
   core/trajectory.cpp
   core/cost_terms.cpp
   core/heuristic.cpp
+  core/reachable_space.cpp
   core/planner.cpp)
 add_library(flockxr::planner ALIAS flockxr_planner)
 target_include_directories(flockxr_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -229,11 +229,29 @@ TEST_CASE("no path: a clear reason and a bounded search, never a hang") {
   const Planner planner(c);
   const auto result = planner.plan(from_rest(Vector3d(0, 0, 1), Vector3d(3, 0, 1)), map);
   CHECK_FALSE(result.ok());
-  CHECK((result.status == PlanStatus::kNoPath || result.status == PlanStatus::kExpansionBudget));
-  CHECK_FALSE(result.reason.empty());
-  CHECK(result.stats.expansions <= 5000);
+  CHECK(result.status == PlanStatus::kNoPath);
+  CHECK(result.reason.find("reachable") != std::string::npos);
+  CHECK(result.stats.expansions == 0);  // the flood fill saw the room is closed: no search at all
+  CHECK(result.stats.reachable_cells > 0);
 
-  // A goal inside a solid block is refused before any search.
+}
+
+TEST_CASE("a search out of budget returns its best partial plan with the reason") {
+  map::OccupancyMap map;
+  PlannerConfig c;
+  c.max_expansions = 3;
+  const auto result = Planner(c).plan(from_rest(Vector3d(0, 0, 1), Vector3d(3, 0, 1)), map);
+  CHECK(result.status == PlanStatus::kPartial);
+  CHECK_FALSE(result.ok());
+  REQUIRE(result.has_trajectory());
+  CHECK(result.stats.expansions == 3);
+  CHECK(result.reason.find("3 expansions") != std::string::npos);
+  const double end_gap = (result.trajectory.at(1e9).p - result.virtual_goal).norm();
+  CHECK(end_gap < 3.0);  // it made progress toward the goal
+  CHECK(result.reason.find("partial plan ends") != std::string::npos);
+}
+
+TEST_CASE("a virtual goal inside an obstacle moves to the nearest reachable place") {
   const sim::World block({sim::Box{Vector3d(1.2, -1.5, 0), Vector3d(4.0, 1.5, 3.5)}}, {}, true);
   map::OccupancyMap blocked;
   // Scan from inside-out is impossible; fill the block's volume by scanning it from several sides.
@@ -241,9 +259,13 @@ TEST_CASE("no path: a clear reason and a bounded search, never a hang") {
   test::scan_around(blocked, block, Vector3d(0.5, 0.0, 1.0));
   PlannerConfig tight;
   tight.goal_tolerance_m = 0.2;
-  const auto inside = Planner(tight).plan(from_rest(Vector3d(0.5, 0, 1), Vector3d(1.4, 0, 1)), blocked);
-  CHECK(inside.status == PlanStatus::kGoalBlocked);
-  CHECK(inside.stats.expansions == 0);
+  tight.z_min_m = 0.5;  // the band the sensors saw: above it the block's faces are unknown
+  tight.z_max_m = 1.5;
+  const auto inside = Planner(tight).plan(from_rest(Vector3d(-0.5, 0, 1), Vector3d(1.6, 0, 1)), blocked);
+  REQUIRE_MESSAGE(inside.ok(), inside.reason);
+  CHECK(inside.stats.goal_moved_m > 0.4);
+  CHECK(inside.virtual_goal.x() < 1.2 - tight.robot_radius_m);
+  CHECK(clearance(inside.trajectory, block) >= tight.robot_radius_m - 0.1);
 }
 
 TEST_CASE("invalid requests and configurations are refused with reasons") {

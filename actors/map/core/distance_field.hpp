@@ -54,13 +54,23 @@ class DistanceField {
   Eigen::Vector3d lower_corner() const { return origin_cell_.cast<double>() * resolution_m_; }
   std::size_t occupied_cells() const { return occupied_cells_; }
 
- private:
-  Eigen::Vector3i cell_of(const Eigen::Vector3d& p) const {
-    return Eigen::Vector3i(static_cast<int>(std::floor(p.x() * inv_res_)), static_cast<int>(std::floor(p.y() * inv_res_)),
-                           static_cast<int>(std::floor(p.z() * inv_res_))) -
+  /// Cell of the box holding `p_I` (may lie outside 0 .. dims - 1).
+  Eigen::Vector3i cell_of(const Eigen::Vector3d& p_I) const {
+    return Eigen::Vector3i(static_cast<int>(std::floor(p_I.x() * inv_res_)),
+                           static_cast<int>(std::floor(p_I.y() * inv_res_)),
+                           static_cast<int>(std::floor(p_I.z() * inv_res_))) -
            origin_cell_;
   }
+  /// Centre of cell `c` [m].
+  Eigen::Vector3d cell_center(const Eigen::Vector3i& c) const {
+    return ((c + origin_cell_).cast<double>() + Eigen::Vector3d::Constant(0.5)) * resolution_m_;
+  }
+  /// Distance at cell `c`, which must lie inside the box [m].
+  double distance_at_cell(const Eigen::Vector3i& c) const { return distance_m_[static_cast<std::size_t>(linear(c))]; }
+  /// Row-major index of cell `c` (x fastest).
   long linear(const Eigen::Vector3i& c) const { return (long(c.z()) * dims_.y() + c.y()) * dims_.x() + c.x(); }
+
+ private:
 
   double resolution_m_ = 0.2;
   double inv_res_ = 5.0;

@@ -5,6 +5,9 @@
 
 #include <Eigen/Core>
 
+#include <array>
+#include <vector>
+
 namespace flockxr::planner {
 
 /// Control effort J_q of one primitive: the integral of |input|^2 over its duration
@@ -18,9 +21,38 @@ double control_effort(const Primitive& primitive);
 double user_alignment(const Primitive& primitive, double t_offset_s, const Eigen::Vector3d& user_force_n,
                       double tau_s);
 
+/// Number of Simpson nodes used by user_alignment (8 intervals).
+inline constexpr int kAlignmentNodes = 9;
+
+/// Simpson weights times e^(-t/tau) at the nodes of a primitive of `duration_s` starting
+/// `t_offset_s` after the plan's start, times h/3: the decay part of eq. 2, reusable for
+/// every primitive at the same depth.
+std::array<double, kAlignmentNodes> alignment_weights(double duration_s, double t_offset_s, double tau_s);
+
+/// eq. 2 over one primitive with precomputed `weights` (see alignment_weights).
+double user_alignment(const Primitive& primitive, const Eigen::Vector3d& user_force_n,
+                      const std::array<double, kAlignmentNodes>& weights);
+
 /// Obstacle proximity cost density at clearance `distance_m` [N]: eq. 3's magnitude
 /// F_s e^(-lambda d) (1 - e^(h_c - d)) / (1 - e^h_c), F_s at d <= 0, 0 at d >= h_c.
 /// J_c is its integral along the plan [N s].
 double proximity_density(double distance_m, const PlannerConfig& config);
+
+/// proximity_density tabulated every millimetre up to h_c: one lookup instead of two
+/// exponentials per collision sample.
+class ProximityTable {
+ public:
+  explicit ProximityTable(const PlannerConfig& config);
+  /// Density at clearance `distance_m` [N], within 1 mm of proximity_density.
+  double operator()(double distance_m) const {
+    if (!(distance_m > 0.0)) return table_.front();
+    const double i = distance_m * kPerMetre;
+    return i >= static_cast<double>(table_.size() - 1) ? 0.0 : table_[static_cast<std::size_t>(i)];
+  }
+
+ private:
+  static constexpr double kPerMetre = 1000.0;
+  std::vector<float> table_;
+};
 
 }  // namespace flockxr::planner

@@ -3,10 +3,13 @@
 #include "map/core/occupancy_map.hpp"
 #include "planner/core/cost_terms.hpp"
 #include "planner/core/heuristic.hpp"
+#include "planner/core/reachable_space.hpp"
 
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cstdio>
+#include <limits>
 #include <cmath>
 #include <queue>
 #include <stdexcept>
@@ -39,10 +42,8 @@ const char* to_string(PlanStatus s) {
   switch (s) {
     case PlanStatus::kOk: return "ok";
     case PlanStatus::kInvalidRequest: return "invalid_request";
-    case PlanStatus::kGoalBlocked: return "goal_blocked";
     case PlanStatus::kNoPath: return "no_path";
-    case PlanStatus::kExpansionBudget: return "expansion_budget";
-    case PlanStatus::kTimeBudget: return "time_budget";
+    case PlanStatus::kPartial: return "partial";
   }
   return "unknown";
 }
@@ -59,16 +60,22 @@ double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
-/// Exact lattice coordinates of a state relative to the start (see Planner's doc).
-struct LatticeKey {
-  std::int32_t depth = 0;
-  std::array<std::int32_t, 9> c{};  // position, velocity, acceleration indices per axis
-  friend bool operator==(const LatticeKey&, const LatticeKey&) = default;
+/// Identity of a search state for duplicate detection. Velocity (acceleration control) and
+/// acceleration (jerk control) are exact integer lattice indices relative to the start;
+/// position (and velocity under jerk control) are rounded to a quarter voxel relative to the
+/// start. From a start at rest, positions are exact multiples of u dt^2 / 2 (0.42 m at the
+/// defaults), so rounding merges only true duplicates; otherwise it merges states closer than
+/// the rounding, as MPL does. The depth is not part of the key: a place reached again later
+/// is a duplicate, which keeps the search finite in clutter (J_usr's decay makes the cost to
+/// go weakly time-dependent; the earlier, cheaper arrival is kept).
+struct StateKey {
+  std::array<std::int32_t, 9> c{};
+  friend bool operator==(const StateKey&, const StateKey&) = default;
 };
 
-struct LatticeKeyHash {
-  std::size_t operator()(const LatticeKey& k) const noexcept {
-    std::uint64_t h = 0x9E3779B97F4A7C15ull ^ static_cast<std::uint64_t>(k.depth);
+struct StateKeyHash {
+  std::size_t operator()(const StateKey& k) const noexcept {
+    std::uint64_t h = 0x9E3779B97F4A7C15ull;
     for (std::int32_t v : k.c) {
       h ^= static_cast<std::uint64_t>(static_cast<std::uint32_t>(v)) + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
     }
@@ -78,7 +85,8 @@ struct LatticeKeyHash {
 
 struct Node {
   State state;
-  LatticeKey key;
+  std::int32_t depth = 0;
+  Eigen::Vector3i lattice = Eigen::Vector3i::Zero();  // n_v (acceleration) or n_a (jerk) per axis
   double g = 0.0;
   double effort = 0.0, proximity = 0.0, user = 0.0;
   std::uint32_t parent = 0;
@@ -95,8 +103,9 @@ struct OpenEntry {
 
 class Search {
  public:
-  Search(const PlannerConfig& c, const PlanRequest& r, const map::DistanceField& field, Eigen::Vector3d goal)
-      : c_(c), r_(r), field_(field), goal_(std::move(goal)) {
+  Search(const PlannerConfig& c, const ProximityTable& proximity, const PlanRequest& r,
+         const map::DistanceField& field, Eigen::Vector3d goal)
+      : c_(c), proximity_(proximity), r_(r), field_(field), goal_(std::move(goal)) {
     const int half = (c.input_levels - 1) / 2;
     const double u_max = c.control == ControlOrder::kAcceleration ? c.a_max_mps2 : c.j_max_mps3;
     for (int z = -half; z <= half; ++z)
@@ -107,6 +116,9 @@ class Search {
         }
     half_voxel_ = 0.5 * field.resolution_m();
     sample_spacing_ = half_voxel_;
+    inv_position_quantum_ = 4.0 / field.resolution_m();
+    const double dt = c.primitive_duration_s;
+    inv_velocity_quantum_ = 4.0 / ((u_max / half) * dt * dt);
   }
 
   PlanResult run() {
@@ -121,7 +133,7 @@ class Search {
     nodes_.reserve(4096);
     nodes_.push_back(start);
     index_.reserve(8192);
-    index_.emplace(start.key, 0);
+    index_.emplace(StateKey{}, 0);
     open_.push({heuristic(start.state), 0.0, 0});
 
     PlanStats& st = result.stats;
@@ -136,17 +148,17 @@ class Search {
         st.search_ms = ms_since(t0);
         return result;
       }
+      note_closest(top.node);
       if (st.expansions >= c_.max_expansions) {
-        return fail(result, PlanStatus::kExpansionBudget,
-                    "no plan within " + std::to_string(c_.max_expansions) + " expansions", t0);
+        return partial(result, "the goal was not reached within " + std::to_string(c_.max_expansions) + " expansions", t0);
       }
       if ((st.expansions & 31u) == 0 && ms_since(t0) > c_.max_time_ms) {
-        return fail(result, PlanStatus::kTimeBudget, "no plan within " + std::to_string(c_.max_time_ms) + " ms", t0);
+        return partial(result, "the goal was not reached within " + std::to_string(c_.max_time_ms) + " ms", t0);
       }
       ++st.expansions;
       expand(top.node, st);
     }
-    return fail(result, PlanStatus::kNoPath, "every reachable state within the horizon was explored", t0);
+    return partial(result, "every state reachable by the primitives within the horizon was explored", t0);
   }
 
  private:
@@ -158,48 +170,52 @@ class Search {
     return c_.rho * dt * std::ceil(t / dt - 1e-9);
   }
 
-  LatticeKey child_key(const LatticeKey& k, const Eigen::Vector3i& m) const {
-    LatticeKey out;
-    out.depth = k.depth + 1;
-    for (int a = 0; a < 3; ++a) {
-      const std::int32_t np = k.c[a], nv = k.c[3 + a], na = k.c[6 + a];
-      if (c_.control == ControlOrder::kAcceleration) {
-        out.c[a] = np + 2 * nv + m[a];
-        out.c[3 + a] = nv + m[a];
-      } else {
-        out.c[a] = np + 3 * nv + 3 * na + m[a];
-        out.c[3 + a] = nv + 2 * na + m[a];
-        out.c[6 + a] = na + m[a];
+  StateKey key_of(const State& s, const Eigen::Vector3i& lattice) const {
+    StateKey key;
+    const Eigen::Vector3d dp = (s.p - r_.start.p) * inv_position_quantum_;
+    for (int a = 0; a < 3; ++a) key.c[a] = static_cast<std::int32_t>(std::lround(dp[a]));
+    if (c_.control == ControlOrder::kAcceleration) {
+      for (int a = 0; a < 3; ++a) key.c[3 + a] = lattice[a];
+    } else {
+      const Eigen::Vector3d dv = (s.v - r_.start.v) * inv_velocity_quantum_;
+      for (int a = 0; a < 3; ++a) {
+        key.c[3 + a] = static_cast<std::int32_t>(std::lround(dv[a]));
+        key.c[6 + a] = lattice[a];
       }
     }
-    return out;
+    return key;
   }
 
   /// Samples the primitive; false when it leaves the band, the horizon or the field, or
   /// comes closer to an obstacle than the robot radius. Accumulates J_c into `proximity`.
-  bool check_path(const Primitive& m, bool first, double& proximity) const {
+  bool check_path(const Primitive& m, const Eigen::Vector3d& end_p, bool first, double& proximity) const {
+    const double reach = c_.horizon_m + c_.goal_tolerance_m + 1e-9;
+    const double reach2 = reach * reach;
+    auto inside = [&](const Eigen::Vector3d& p) {
+      return p.z() >= c_.z_min_m && p.z() <= c_.z_max_m && (p - r_.start.p).squaredNorm() <= reach2;
+    };
+    if (!inside(end_p)) return false;  // cheap rejection before sampling
     const AxisPeaks peaks = axis_peaks(m);
     const double length_bound = peaks.speed.norm() * m.duration_s;
     const int n = std::max(2, static_cast<int>(std::ceil(length_bound / sample_spacing_)));
     const double step = m.duration_s / n;
-    const double reach = c_.horizon_m + c_.goal_tolerance_m + 1e-9;
     for (int i = 1; i <= n; ++i) {
-      const Eigen::Vector3d p = m.at(i * step).p;
-      if (p.z() < c_.z_min_m || p.z() > c_.z_max_m) return false;
-      if ((p - r_.start.p).squaredNorm() > reach * reach) return false;
-      if (!field_.contains(p)) return false;
+      const Eigen::Vector3d p = i == n ? end_p : m.position_at(i * step);
+      // The reach ball lies inside the field's box, so distance_at needs no second check.
+      if (!inside(p)) return false;
       const double d = clearance(p);
       // From a start inside the radius, the first primitive may only move away.
       if (d < c_.robot_radius_m && !(first && d >= start_clearance_ - 1e-9)) return false;
-      proximity += proximity_density(d, c_) * step;
+      proximity += proximity_(d) * step;
     }
     return true;
   }
 
   void expand(std::uint32_t parent_index, PlanStats& st) {
     const Node parent = nodes_[parent_index];  // copy: nodes_ may reallocate below
-    const double t_offset = parent.key.depth * c_.primitive_duration_s;
-    const bool first = parent.key.depth == 0;
+    const bool first = parent.depth == 0;
+    const bool pulled = c_.rho_usr > 0.0 && r_.user_force_n.squaredNorm() > 0.0;
+    const auto& decay = pulled ? decay_at(parent.depth) : no_decay_;
     for (std::size_t i = 0; i < inputs_.size(); ++i) {
       ++st.generated;
       Primitive m{parent.state, inputs_[i], c_.primitive_duration_s, c_.control};
@@ -207,15 +223,17 @@ class Search {
         ++st.rejected_limits;
         continue;
       }
+      const State end = m.end();
       double proximity = 0.0;
-      if (!check_path(m, first, proximity)) {
+      if (!check_path(m, end.p, first, proximity)) {
         ++st.rejected_collision;
         continue;
       }
       const double effort = control_effort(m);
-      const double user = c_.rho_usr > 0.0 ? user_alignment(m, t_offset, r_.user_force_n, c_.tau_s) : 0.0;
+      const double user = pulled ? user_alignment(m, r_.user_force_n, decay) : 0.0;
       const double g = parent.g + effort + c_.rho * m.duration_s + c_.rho_c * proximity + c_.rho_usr * user;
-      const LatticeKey key = child_key(parent.key, steps_[i]);
+      const Eigen::Vector3i lattice = parent.lattice + steps_[i];
+      const StateKey key = key_of(end, lattice);
       const auto [it, inserted] = index_.try_emplace(key, static_cast<std::uint32_t>(nodes_.size()));
       if (!inserted) {
         Node& existing = nodes_[it->second];
@@ -224,8 +242,9 @@ class Search {
         nodes_.emplace_back();
       }
       Node& child = nodes_[it->second];
-      child.state = m.end();
-      child.key = key;
+      child.state = end;
+      child.depth = parent.depth + 1;
+      child.lattice = lattice;
       child.g = g;
       child.effort = parent.effort + effort;
       child.proximity = parent.proximity + proximity;
@@ -255,14 +274,43 @@ class Search {
     st.total_cost = goal.g;
   }
 
-  PlanResult& fail(PlanResult& result, PlanStatus status, std::string reason, Clock::time_point t0) const {
-    result.status = status;
-    result.reason = std::move(reason);
+  /// The weights of eq. 2 for primitives leaving a state at `depth`, computed once per depth.
+  const std::array<double, kAlignmentNodes>& decay_at(int depth) {
+    while (static_cast<int>(decay_.size()) <= depth) {
+      const double t_offset = static_cast<double>(decay_.size()) * c_.primitive_duration_s;
+      decay_.push_back(alignment_weights(c_.primitive_duration_s, t_offset, c_.tau_s));
+    }
+    return decay_[static_cast<std::size_t>(depth)];
+  }
+
+  void note_closest(std::uint32_t index) {
+    const Node& n = nodes_[index];
+    const double d = (n.state.p - goal_).norm();
+    if (n.input >= 0 && (d < closest_distance_ || (d == closest_distance_ && n.g < nodes_[closest_].g))) {
+      closest_distance_ = d;
+      closest_ = index;
+    }
+  }
+
+  /// Ends the search without reaching the goal: the plan to the explored state nearest it,
+  /// or no path when no primitive left the start.
+  PlanResult& partial(PlanResult& result, std::string reason, Clock::time_point t0) const {
+    if (closest_ == 0) {
+      result.status = PlanStatus::kNoPath;
+      result.reason = "no primitive from the start is free and within the limits";
+    } else {
+      finish(result, closest_);
+      result.status = PlanStatus::kPartial;
+      char tail[96];
+      std::snprintf(tail, sizeof tail, "; the partial plan ends %.2f m from the virtual goal", closest_distance_);
+      result.reason = std::move(reason) + tail;
+    }
     result.stats.search_ms = ms_since(t0);
     return result;
   }
 
   const PlannerConfig& c_;
+  const ProximityTable& proximity_;
   const PlanRequest& r_;
   const map::DistanceField& field_;
   Eigen::Vector3d goal_;
@@ -271,8 +319,14 @@ class Search {
   double half_voxel_ = 0.1;
   double sample_spacing_ = 0.1;
   double start_clearance_ = 0.0;
+  double inv_position_quantum_ = 20.0;
+  double inv_velocity_quantum_ = 1.0;
+  std::vector<std::array<double, kAlignmentNodes>> decay_;
+  const std::array<double, kAlignmentNodes> no_decay_{};
+  std::uint32_t closest_ = 0;
+  double closest_distance_ = std::numeric_limits<double>::infinity();
   std::vector<Node> nodes_;
-  std::unordered_map<LatticeKey, std::uint32_t, LatticeKeyHash> index_;
+  std::unordered_map<StateKey, std::uint32_t, StateKeyHash> index_;
   std::priority_queue<OpenEntry, std::vector<OpenEntry>, std::greater<>> open_;
 };
 
@@ -280,10 +334,12 @@ bool finite(const State& s) { return s.p.allFinite() && s.v.allFinite() && s.a.a
 
 }  // namespace
 
-Planner::Planner(const PlannerConfig& config) : config_(checked(config)) {}
+Planner::Planner(const PlannerConfig& config) : config_(checked(config)), proximity_(config_) {}
 
 std::pair<Eigen::Vector3d, Eigen::Vector3d> Planner::search_window(const Eigen::Vector3d& start_p) const {
-  const double margin = config_.robot_radius_m + 0.5;
+  // Beyond the reach, only the robot radius and a voxel matter for collisions; J_c sees
+  // obstacles up to this margin outside the reach.
+  const double margin = config_.robot_radius_m + 2.0 * map::VoxelGrid{}.resolution_m;
   const double reach = config_.horizon_m + config_.goal_tolerance_m + margin;
   Eigen::Vector3d lo = start_p - Eigen::Vector3d::Constant(reach);
   Eigen::Vector3d hi = start_p + Eigen::Vector3d::Constant(reach);
@@ -335,23 +391,29 @@ PlanResult Planner::plan(const PlanRequest& request, const map::DistanceField& f
   const Eigen::Vector3d goal = virtual_goal(request.start.p, request.final_goal);
   result.virtual_goal = goal;
 
-  // Is any voxel centre within the tolerance of the virtual goal clear for the robot?
-  const double res = field.resolution_m();
-  const int cells = static_cast<int>(std::ceil(config_.goal_tolerance_m / res));
-  bool goal_reachable = false;
-  for (int z = -cells; z <= cells && !goal_reachable; ++z)
-    for (int y = -cells; y <= cells && !goal_reachable; ++y)
-      for (int x = -cells; x <= cells && !goal_reachable; ++x) {
-        const Eigen::Vector3d q = goal + Eigen::Vector3d(x, y, z) * res;
-        if ((q - goal).norm() > config_.goal_tolerance_m || q.z() < config_.z_min_m || q.z() > config_.z_max_m) continue;
-        if (field.contains(q) && field.distance_at(q) - 0.5 * res >= config_.robot_radius_m) goal_reachable = true;
-      }
-  if (!goal_reachable) {
-    result.status = PlanStatus::kGoalBlocked;
-    result.reason = "no free space for the robot within the goal tolerance of the virtual goal";
-    return result;
+  const ReachableSpace reachable(field, request.start.p,
+                                 {config_.robot_radius_m, config_.horizon_m + config_.goal_tolerance_m,
+                                  config_.z_min_m, config_.z_max_m});
+  Eigen::Vector3d goal_to_search = goal;
+  double goal_moved = 0.0;
+  if (!reachable.reachable_within(goal, config_.goal_tolerance_m)) {
+    // Inside or behind an obstacle, or enclosed: aim for the nearest place the robot can get to.
+    // The start's cell is always reached, so there is a nearest cell.
+    const Eigen::Vector3d nearest = reachable.nearest_reachable(goal).value_or(request.start.p);
+    goal_moved = (nearest - goal).norm();
+    if ((nearest - request.start.p).norm() <= config_.goal_tolerance_m) {
+      result.status = PlanStatus::kNoPath;
+      result.reason = "no free space toward the goal is reachable from the start";
+      result.stats.goal_moved_m = goal_moved;
+      result.stats.reachable_cells = reachable.reached_cells();
+      return result;
+    }
+    goal_to_search = nearest;
   }
-  return Search(config_, request, field, goal).run();
+  result = Search(config_, proximity_, request, field, goal_to_search).run();
+  result.stats.goal_moved_m = goal_moved;
+  result.stats.reachable_cells = reachable.reached_cells();
+  return result;
 }
 
 }  // namespace flockxr::planner

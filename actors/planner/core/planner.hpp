@@ -1,6 +1,7 @@
 #pragma once
 
 #include "map/core/distance_field.hpp"
+#include "planner/core/cost_terms.hpp"
 #include "planner/core/planner_config.hpp"
 #include "planner/core/primitive.hpp"
 #include "planner/core/trajectory.hpp"
@@ -29,10 +30,8 @@ struct PlanRequest {
 enum class PlanStatus {
   kOk,
   kInvalidRequest,    ///< non-finite input, or a start outside the altitude band
-  kGoalBlocked,       ///< no free voxel within the goal tolerance of the virtual goal
-  kNoPath,            ///< every reachable state was explored without reaching the goal
-  kExpansionBudget,   ///< max_expansions ran out
-  kTimeBudget,        ///< max_time_ms ran out
+  kNoPath,            ///< nothing toward the goal is reachable from the start
+  kPartial,           ///< a budget ran out: the trajectory ends at the explored state nearest the goal
 };
 
 /// Name of a status, for logs and error messages.
@@ -53,6 +52,10 @@ struct PlanStats {
   double user_alignment = 0.0;  ///< J_usr [N s]
   double total_cost = 0.0;      ///< J_q + rho T + rho_c J_c + rho_usr J_usr
   bool start_in_collision = false;  ///< the start was closer than the robot radius
+  /// How far the virtual goal was moved because it was not reachable (inside or behind an
+  /// obstacle) [m]; 0 when it was reachable.
+  double goal_moved_m = 0.0;
+  std::size_t reachable_cells = 0;  ///< cells of the flood fill from the start
 };
 
 struct PlanResult {
@@ -64,16 +67,23 @@ struct PlanResult {
   Eigen::Vector3d virtual_goal = Eigen::Vector3d::Zero();
   PlanStats stats;
 
+  /// The search reached the (virtual) goal.
   bool ok() const { return status == PlanStatus::kOk; }
+  /// There is a trajectory to follow: a full plan, or a partial one toward the goal.
+  bool has_trajectory() const { return (ok() || status == PlanStatus::kPartial) && !trajectory.empty(); }
 };
 
 /// The user-in-the-loop motion-primitive planner of the paper (Section III-B, eq. 1-2),
 /// after Liu et al. 2017: A* over a lattice of LQMT primitives minimising
 /// J = J_q + rho T + rho_c J_c + rho_usr J_usr.
 ///
-/// States reached by the same input sequence sums are merged exactly: the lattice
-/// coordinates are integers (multiples of u dt^2 / 2 and u dt relative to the start), keyed
-/// together with the depth because J_usr depends on the time since the plan's start.
+/// The virtual goal is first checked against a flood fill of the space reachable from the
+/// start; a goal inside or behind an obstacle is moved to the nearest reachable cell (see
+/// PlanStats::goal_moved_m). A search whose budget runs out returns the partial plan to the
+/// explored state nearest the goal (kPartial) with the reason.
+///
+/// Duplicate states are merged on exact lattice indices and quarter-voxel positions (see
+/// StateKey in planner.cpp).
 class Planner {
  public:
   /// Throws std::invalid_argument when validate(config) is not empty.
@@ -95,6 +105,7 @@ class Planner {
 
  private:
   PlannerConfig config_;
+  ProximityTable proximity_;
 };
 
 }  // namespace flockxr::planner

@@ -25,6 +25,11 @@ struct Primitive {
   /// State at `t` [s] after the start, 0 <= t <= duration_s.
   State at(double t) const;
   State end() const { return at(duration_s); }
+  /// Position only at `t` [s] (the collision checker's hot path).
+  Eigen::Vector3d position_at(double t) const {
+    if (order == ControlOrder::kAcceleration) return start.p + (start.v + 0.5 * input * t) * t;
+    return start.p + (start.v + (0.5 * start.a + input * (t / 6.0)) * t) * t;
+  }
 };
 
 /// Largest |velocity| and |acceleration| on each axis over the whole primitive, exact

@@ -1,0 +1,7 @@
+# flockxr-bench: Google Benchmark figures for the cores (run in Release; never a test).
+add_executable(flockxr-bench
+  scenes.cpp
+  map_bench.cpp
+  planner_bench.cpp)
+target_link_libraries(flockxr-bench PRIVATE flockxr::map flockxr::planner flockxr::sim octomap
+  benchmark::benchmark benchmark::benchmark_main flockxr::options)

@@ -1,3 +1,5 @@
 add_subdirectory(map)
 add_subdirectory(planner)
+add_subdirectory(admittance)
+add_subdirectory(team)
 add_subdirectory(sim)

@@ -1,1 +1,2 @@
-add_subdirectory(plan_demo)
+add_subdirectory(common)
+add_subdirectory(experiment)

@@ -1,0 +1,54 @@
+#include "admittance/core/path_reference.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace flockxr::admittance {
+
+double PathReference::project(const Eigen::Vector3d& p, double from_s, double to_s) const {
+  double best_s = from_s, best_d2 = std::numeric_limits<double>::infinity();
+  for (double s = from_s; s <= to_s + 1e-12; s += step_s_) {
+    const double d2 = (path_.at(s).p - p).squaredNorm();
+    if (d2 < best_d2) best_d2 = d2, best_s = s;
+  }
+  // Refine between the neighbouring samples (the path is smooth at this scale).
+  const double lo = std::max(from_s, best_s - step_s_), hi = std::min(to_s, best_s + step_s_);
+  for (int i = 0; i <= 10; ++i) {
+    const double s = lo + (hi - lo) * i / 10.0;
+    const double d2 = (path_.at(s).p - p).squaredNorm();
+    if (d2 < best_d2) best_d2 = d2, best_s = s;
+  }
+  return best_s;
+}
+
+void PathReference::set_path(const planner::Trajectory& path, const Eigen::Vector3d& p_bar) {
+  path_ = path;
+  s_ = 0.0;
+  if (path_.empty()) {
+    p_r_ = p_bar;
+    return;
+  }
+  s_ = project(p_bar, 0.0, std::min(lookahead_s_, path_.duration_s()));
+  p_r_ = path_.at(s_).p;
+}
+
+Eigen::Vector3d PathReference::update(const Eigen::Vector3d& p_bar) {
+  if (path_.empty()) {
+    p_r_ = p_bar;
+    return p_r_;
+  }
+  s_ = project(p_bar, s_, std::min(s_ + lookahead_s_, path_.duration_s()));
+  p_r_ = path_.at(s_).p;
+  return p_r_;
+}
+
+Eigen::Vector3d PathReference::direction() const {
+  if (path_.empty()) return Eigen::Vector3d::Zero();
+  const Eigen::Vector3d v = path_.at(s_).v;
+  if (v.norm() > 1e-6) return v.normalized();
+  // At rest (start or end of a primitive from zero speed): the chord ahead.
+  const Eigen::Vector3d ahead = path_.at(std::min(s_ + 0.5, path_.duration_s())).p - p_r_;
+  return ahead.norm() > 1e-6 ? Eigen::Vector3d(ahead.normalized()) : Eigen::Vector3d::Zero();
+}
+
+}  // namespace flockxr::admittance

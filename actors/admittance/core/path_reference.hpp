@@ -1,0 +1,46 @@
+#pragma once
+
+#include "planner/core/trajectory.hpp"
+
+#include <Eigen/Core>
+
+namespace flockxr::admittance {
+
+/// The reference p_r of the admittance controller: the barycentre projected onto the
+/// planned path, advancing along it (never backwards, so a team that lags or overshoots
+/// sideways does not pull the reference back). A new plan starts where the team is: the
+/// projection restarts near its beginning.
+class PathReference {
+ public:
+  /// How far ahead of the current point the projection looks per update [s of plan time].
+  explicit PathReference(double lookahead_s = 2.0, double search_step_s = 0.02)
+      : lookahead_s_(lookahead_s), step_s_(search_step_s) {}
+
+  /// Follows `path` from now on and projects `p_bar` onto it from its start.
+  void set_path(const planner::Trajectory& path, const Eigen::Vector3d& p_bar);
+
+  /// Advances the projection of `p_bar` [m]; returns p_r [m]. Without a path, p_r = p_bar.
+  Eigen::Vector3d update(const Eigen::Vector3d& p_bar);
+
+  /// p_r [m] (the last update's).
+  const Eigen::Vector3d& position() const { return p_r_; }
+  /// Unit direction of the plan at p_r (zero without a path or where the plan is at rest).
+  Eigen::Vector3d direction() const;
+  /// Plan time of p_r [s].
+  double plan_time_s() const { return s_; }
+  bool has_path() const { return !path_.empty(); }
+  const planner::Trajectory& path() const { return path_; }
+  /// True when p_r is at the end of the plan.
+  bool at_end() const { return has_path() && s_ >= path_.duration_s() - 1e-9; }
+
+ private:
+  double project(const Eigen::Vector3d& p, double from_s, double to_s) const;
+
+  double lookahead_s_;
+  double step_s_;
+  planner::Trajectory path_;
+  double s_ = 0.0;
+  Eigen::Vector3d p_r_ = Eigen::Vector3d::Zero();
+};
+
+}  // namespace flockxr::admittance

@@ -1,0 +1,24 @@
+#include "sim/core/drone_dynamics.hpp"
+
+#include <cmath>
+
+namespace flockxr::sim {
+namespace {
+Eigen::Vector3d clamp_norm(const Eigen::Vector3d& x, double limit) {
+  const double n = x.norm();
+  return n > limit ? Eigen::Vector3d(x * (limit / n)) : x;
+}
+}  // namespace
+
+void step_drone(DroneState& s, const DroneCommand& command, const DroneDynamicsConfig& c, double dt) {
+  if (!(dt > 0.0)) return;
+  const bool valid = command.p.allFinite() && command.v.allFinite() && command.a.allFinite();
+  const DroneCommand cmd = valid ? command : DroneCommand{s.p, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  const Eigen::Vector3d demanded =
+      clamp_norm(c.position_gain * (cmd.p - s.p) + c.velocity_gain * (cmd.v - s.v) + cmd.a, c.max_accel_mps2);
+  s.a += (1.0 - std::exp(-dt / c.response_time_s)) * (demanded - s.a);
+  s.v = clamp_norm(s.v + s.a * dt, c.max_speed_mps);
+  s.p += s.v * dt;
+}
+
+}  // namespace flockxr::sim

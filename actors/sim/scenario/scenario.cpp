@@ -1,0 +1,397 @@
+#include "sim/scenario/scenario.hpp"
+
+#include "map/core/occupancy_map.hpp"
+#include "team/core/team_config.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+namespace flockxr::sim {
+namespace {
+
+/// Thrown inside the parser only; turned into ScenarioResult::error at the edge.
+struct ScenarioError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// A mapping node that knows its path for messages and refuses keys nobody read.
+class Section {
+ public:
+  Section(const YAML::Node& node, std::string path) : node_(node), path_(std::move(path)) {
+    if (node_ && !node_.IsMap()) fail("", "expected a mapping");
+  }
+  ~Section() = default;
+
+  bool has(const std::string& key) const { return node_ && node_[key]; }
+
+  void read(const std::string& key, double& out) {
+    if (const auto n = get(key)) {
+      try {
+        out = n.as<double>();
+      } catch (const YAML::Exception&) {
+        fail(key, "expected a number");
+      }
+      if (!std::isfinite(out)) fail(key, "must be finite");
+    }
+  }
+  void read(const std::string& key, int& out) {
+    if (const auto n = get(key)) {
+      try {
+        out = n.as<int>();
+      } catch (const YAML::Exception&) {
+        fail(key, "expected an integer");
+      }
+    }
+  }
+  void read(const std::string& key, std::size_t& out) {
+    int v = static_cast<int>(out);
+    read(key, v);
+    if (v < 0) fail(key, "must be >= 0");
+    out = static_cast<std::size_t>(v);
+  }
+  void read(const std::string& key, bool& out) {
+    if (const auto n = get(key)) {
+      try {
+        out = n.as<bool>();
+      } catch (const YAML::Exception&) {
+        fail(key, "expected true or false");
+      }
+    }
+  }
+  void read(const std::string& key, std::string& out) {
+    if (const auto n = get(key)) {
+      try {
+        out = n.as<std::string>();
+      } catch (const YAML::Exception&) {
+        fail(key, "expected a string");
+      }
+    }
+  }
+  void read(const std::string& key, Eigen::Vector3d& out) { out = vector_at(get(key), key, 3, out); }
+  void read(const std::string& key, Eigen::Vector2d& out) {
+    const Eigen::Vector3d v = vector_at(get(key), key, 2, Eigen::Vector3d(out.x(), out.y(), 0.0));
+    out = v.head<2>();
+  }
+  /// A required key.
+  YAML::Node require(const std::string& key) {
+    const auto n = get(key);
+    if (!n) fail(key, "is required");
+    return n;
+  }
+  YAML::Node get(const std::string& key) {
+    read_.insert(key);
+    return node_ ? node_[key] : YAML::Node();
+  }
+  /// Every key present was read.
+  void finish() const {
+    if (!node_) return;
+    for (const auto& kv : node_) {
+      const std::string k = kv.first.as<std::string>();
+      if (!read_.count(k)) fail(k, "is not a known key");
+    }
+  }
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
+    std::ostringstream s;
+    s << (path_.empty() ? key : (key.empty() ? path_ : path_ + "." + key)) << ": " << what;
+    if (node_ && node_.Mark().line >= 0) s << " (line " << node_.Mark().line + 1 << ")";
+    throw ScenarioError(s.str());
+  }
+  std::string child(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+
+ private:
+  Eigen::Vector3d vector_at(const YAML::Node& n, const std::string& key, int size, Eigen::Vector3d fallback) const {
+    if (!n) return fallback;
+    if (!n.IsSequence() || static_cast<int>(n.size()) != size) fail(key, "expected a list of " + std::to_string(size) + " numbers");
+    Eigen::Vector3d v = Eigen::Vector3d::Zero();
+    for (int i = 0; i < size; ++i) {
+      try {
+        v[i] = n[static_cast<std::size_t>(i)].as<double>();
+      } catch (const YAML::Exception&) {
+        fail(key, "expected numbers");
+      }
+      if (!std::isfinite(v[i])) fail(key, "must be finite");
+    }
+    return v;
+  }
+
+  YAML::Node node_;
+  std::string path_;
+  std::set<std::string> read_;
+};
+
+void require_positive(Section& s, const std::string& key, double v) {
+  if (!(v > 0.0)) s.fail(key, "must be > 0");
+}
+
+void read_world(Section s, World& world) {
+  bool floor = true;
+  s.read("floor", floor);
+  std::vector<Box> boxes;
+  std::vector<Cylinder> cylinders;
+  if (const auto list = s.get("boxes")) {
+    if (!list.IsSequence()) s.fail("boxes", "expected a list");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      Section b(list[i], s.child("boxes[" + std::to_string(i) + "]"));
+      Box box;
+      b.require("min");
+      b.require("max");
+      b.read("min", box.min);
+      b.read("max", box.max);
+      if ((box.max.array() <= box.min.array()).any()) b.fail("max", "must exceed min on every axis");
+      b.finish();
+      boxes.push_back(box);
+    }
+  }
+  if (const auto list = s.get("cylinders")) {
+    if (!list.IsSequence()) s.fail("cylinders", "expected a list");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      Section c(list[i], s.child("cylinders[" + std::to_string(i) + "]"));
+      Cylinder cyl;
+      c.require("center");
+      c.require("radius_m");
+      c.read("center", cyl.center_xy);
+      c.read("radius_m", cyl.radius_m);
+      c.read("z_min_m", cyl.z_min_m);
+      cyl.z_max_m = 3.0;
+      c.read("z_max_m", cyl.z_max_m);
+      require_positive(c, "radius_m", cyl.radius_m);
+      if (!(cyl.z_max_m > cyl.z_min_m)) c.fail("z_max_m", "must exceed z_min_m");
+      c.finish();
+      cylinders.push_back(cyl);
+    }
+  }
+  s.finish();
+  world = World(std::move(boxes), std::move(cylinders), floor);
+}
+
+void read_drones(const YAML::Node& list, Section& parent, std::vector<DroneSpawn>& drones) {
+  if (!list.IsSequence() || list.size() == 0) parent.fail("drones", "expected a non-empty list");
+  std::set<std::string> ids;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    Section d(list[i], parent.child("drones[" + std::to_string(i) + "]"));
+    DroneSpawn spawn;
+    spawn.id = "drone" + std::to_string(i);
+    d.read("id", spawn.id);
+    d.require("position");
+    d.read("position", spawn.position);
+    double yaw_deg = 0.0;
+    d.read("yaw_deg", yaw_deg);
+    spawn.yaw_rad = yaw_deg * M_PI / 180.0;
+    if (!ids.insert(spawn.id).second) d.fail("id", "'" + spawn.id + "' is used twice");
+    d.finish();
+    drones.push_back(spawn);
+  }
+}
+
+void read_loop(Section s, LoopConfig& c) {
+  s.read("control_rate_hz", c.control_rate_hz);
+  s.read("replan_period_s", c.replan_period_s);
+  s.read("replan_force_angle_deg", c.replan_force_angle_deg);
+  s.read("replan_force_change_n", c.replan_force_change_n);
+  s.read("max_duration_s", c.max_duration_s);
+  s.read("goal_tolerance_m", c.goal_tolerance_m);
+  require_positive(s, "control_rate_hz", c.control_rate_hz);
+  require_positive(s, "replan_period_s", c.replan_period_s);
+  require_positive(s, "max_duration_s", c.max_duration_s);
+  require_positive(s, "goal_tolerance_m", c.goal_tolerance_m);
+  s.finish();
+}
+
+void read_map(Section s, map::MapConfig& c) {
+  s.read("resolution_m", c.resolution_m);
+  s.read("max_range_m", c.max_range_m);
+  s.read("prob_hit", c.prob_hit);
+  s.read("prob_miss", c.prob_miss);
+  s.finish();
+  if (const char* why = map::validate(c); why[0] != '\0') s.fail("", why);
+}
+
+void read_planner(Section s, planner::PlannerConfig& c) {
+  s.read("horizon_m", c.horizon_m);
+  s.read("primitive_duration_s", c.primitive_duration_s);
+  std::string control = c.control == planner::ControlOrder::kAcceleration ? "acceleration" : "jerk";
+  s.read("control", control);
+  if (control == "acceleration") c.control = planner::ControlOrder::kAcceleration;
+  else if (control == "jerk") c.control = planner::ControlOrder::kJerk;
+  else s.fail("control", "expected acceleration or jerk");
+  s.read("input_levels", c.input_levels);
+  s.read("v_max_mps", c.v_max_mps);
+  s.read("a_max_mps2", c.a_max_mps2);
+  s.read("j_max_mps3", c.j_max_mps3);
+  s.read("rho", c.rho);
+  s.read("rho_c", c.rho_c);
+  s.read("rho_usr", c.rho_usr);
+  s.read("tau_s", c.tau_s);
+  s.read("goal_tolerance_m", c.goal_tolerance_m);
+  s.read("robot_radius_m", c.robot_radius_m);
+  s.read("z_min_m", c.z_min_m);
+  s.read("z_max_m", c.z_max_m);
+  s.read("unknown_is_free", c.unknown_is_free);
+  s.read("max_expansions", c.max_expansions);
+  s.read("max_time_ms", c.max_time_ms);
+  s.finish();
+  if (const std::string why = planner::validate(c); !why.empty()) s.fail("", why);
+}
+
+void read_repulsion(Section s, admittance::RepulsionConfig& r) {
+  s.read("max_force_n", r.max_force_n);
+  s.read("decay_per_m", r.decay_per_m);
+  s.read("horizon_m", r.horizon_m);
+  s.read("ground_height_m", r.ground_height_m);
+  std::string mode = r.aggregation == admittance::RepulsionAggregation::kNearest     ? "nearest"
+                     : r.aggregation == admittance::RepulsionAggregation::kSumCapped ? "sum_capped"
+                                                                                     : "nearest_per_direction";
+  s.read("aggregation", mode);
+  if (mode == "nearest_per_direction") r.aggregation = admittance::RepulsionAggregation::kNearestPerDirection;
+  else if (mode == "nearest") r.aggregation = admittance::RepulsionAggregation::kNearest;
+  else if (mode == "sum_capped") r.aggregation = admittance::RepulsionAggregation::kSumCapped;
+  else s.fail("aggregation", "expected nearest_per_direction, nearest or sum_capped");
+  require_positive(s, "horizon_m", r.horizon_m);
+  if (r.max_force_n < 0.0 || r.decay_per_m < 0.0) s.fail("", "max_force_n and decay_per_m must be >= 0");
+  s.finish();
+}
+
+void read_control(Section& root, team::ControlLoopConfig& c) {
+  {
+    Section s(root.get("admittance"), "admittance");
+    auto& a = c.admittance;
+    s.read("mass_kg", a.mass_kg);
+    s.read("stiffness_n_per_m", a.stiffness_n_per_m);
+    s.read("damping_min_n_s_per_m", a.damping_min_n_s_per_m);
+    s.read("damping_max_n_s_per_m", a.damping_max_n_s_per_m);
+    s.read("max_speed_mps", a.max_speed_mps);
+    s.read("max_offset_m", a.max_offset_m);
+    for (double v : {a.mass_kg, a.stiffness_n_per_m, a.damping_min_n_s_per_m, a.max_speed_mps, a.max_offset_m})
+      if (!(v > 0.0)) s.fail("", "mass, stiffness, damping and limits must be > 0");
+    if (a.damping_max_n_s_per_m < a.damping_min_n_s_per_m) s.fail("damping_max_n_s_per_m", "must be >= damping_min_n_s_per_m");
+    s.finish();
+  }
+  {
+    Section s(root.get("user_force"), "user_force");
+    s.read("kp_n_per_m", c.user.kp_n_per_m);
+    s.read("kd_n_s_per_m", c.user.kd_n_s_per_m);
+    s.read("max_force_n", c.user.max_force_n);
+    require_positive(s, "max_force_n", c.user.max_force_n);
+    s.finish();
+  }
+  read_repulsion(Section(root.get("repulsion"), "repulsion"), c.repulsion);
+  read_repulsion(Section(root.get("agent_repulsion"), "agent_repulsion"), c.agent_repulsion);
+  {
+    Section s(root.get("team"), "team");
+    auto& t = c.team;
+    s.read("desired_distance_m", t.desired_distance_m);
+    s.read("interaction_radius_m", t.interaction_radius_m);
+    s.read("cohesion_gain", t.cohesion_gain);
+    s.read("consensus_gain", t.consensus_gain);
+    s.read("tracking_kp", t.tracking_kp);
+    s.read("tracking_kv", t.tracking_kv);
+    s.read("sigma_epsilon", t.sigma_epsilon);
+    s.read("bump_h", t.bump_h);
+    s.read("max_accel_mps2", t.max_accel_mps2);
+    s.read("max_speed_mps", t.max_speed_mps);
+    s.read("agent_mass_kg", t.agent_mass_kg);
+    s.finish();
+    if (const char* why = team::validate(t); why[0] != '\0') s.fail("", why);
+  }
+}
+
+void read_dynamics(Section s, DroneDynamicsConfig& c) {
+  s.read("position_gain", c.position_gain);
+  s.read("velocity_gain", c.velocity_gain);
+  s.read("response_time_s", c.response_time_s);
+  s.read("max_accel_mps2", c.max_accel_mps2);
+  s.read("max_speed_mps", c.max_speed_mps);
+  for (double v : {c.position_gain, c.velocity_gain, c.response_time_s, c.max_accel_mps2, c.max_speed_mps})
+    if (!(v > 0.0)) s.fail("", "gains, response time and limits must be > 0");
+  s.finish();
+}
+
+void read_sensor(Section s, DepthSensorConfig& c) {
+  s.read("horizontal_fov_deg", c.horizontal_fov_deg);
+  s.read("vertical_fov_deg", c.vertical_fov_deg);
+  s.read("width_px", c.width_px);
+  s.read("height_px", c.height_px);
+  s.read("max_range_m", c.max_range_m);
+  s.read("range_noise_m", c.range_noise_m);
+  s.read("report_misses_at_max_range", c.report_misses_at_max_range);
+  s.read("rate_hz", c.rate_hz);
+  if (c.width_px <= 0 || c.height_px <= 0 || c.width_px * c.height_px > 1'000'000)
+    s.fail("width_px", "resolution must be positive and at most 1e6 pixels");
+  require_positive(s, "max_range_m", c.max_range_m);
+  require_positive(s, "rate_hz", c.rate_hz);
+  if (c.range_noise_m < 0.0) s.fail("range_noise_m", "must be >= 0");
+  s.finish();
+}
+
+void read_operator(Section s, OperatorScript& c) {
+  s.read("start_delay_s", c.start_delay_s);
+  s.read("leash_m", c.leash_m);
+  require_positive(s, "leash_m", c.leash_m);
+  if (const auto list = s.get("waypoints")) {
+    if (!list.IsSequence()) s.fail("waypoints", "expected a list");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      Section w(list[i], s.child("waypoints[" + std::to_string(i) + "]"));
+      MarkerWaypoint wp;
+      w.require("p");
+      w.read("p", wp.p);
+      w.read("speed_mps", wp.speed_mps);
+      w.read("hold_s", wp.hold_s);
+      require_positive(w, "speed_mps", wp.speed_mps);
+      w.finish();
+      c.waypoints.push_back(wp);
+    }
+  }
+  s.finish();
+}
+
+Scenario parse_root(const YAML::Node& root_node) {
+  Scenario sc;
+  Section root(root_node, "");
+  root.read("name", sc.name);
+  root.require("goal");
+  root.read("goal", sc.goal);
+  read_drones(root.require("drones"), root, sc.drones);
+  read_world(Section(root.get("world"), "world"), sc.world);
+  read_loop(Section(root.get("loop"), "loop"), sc.loop);
+  read_map(Section(root.get("map"), "map"), sc.map);
+  read_planner(Section(root.get("planner"), "planner"), sc.planner);
+  read_control(root, sc.control);
+  read_dynamics(Section(root.get("dynamics"), "dynamics"), sc.dynamics);
+  read_sensor(Section(root.get("sensor"), "sensor"), sc.sensor);
+  read_operator(Section(root.get("operator"), "operator"), sc.operator_script);
+  root.finish();
+  sc.control.repulsion.voxel_size_m = sc.map.resolution_m;
+  sc.control.agent_repulsion.voxel_size_m = sc.map.resolution_m;
+  for (const auto& d : sc.drones)
+    if (sc.world.inside_obstacle(d.position)) throw ScenarioError("drones: '" + d.id + "' starts inside an obstacle");
+  return sc;
+}
+
+}  // namespace
+
+ScenarioResult parse_scenario(const std::string& text, const std::string& origin) {
+  ScenarioResult result;
+  try {
+    result.scenario = parse_root(YAML::Load(text));
+  } catch (const ScenarioError& e) {
+    result.error = origin + ": " + e.what();
+  } catch (const YAML::Exception& e) {
+    result.error = origin + ": " + e.what();
+  }
+  return result;
+}
+
+ScenarioResult load_scenario(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return {std::nullopt, path + ": cannot be opened"};
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse_scenario(text.str(), path);
+}
+
+}  // namespace flockxr::sim

@@ -1,0 +1,55 @@
+#include "team/core/control_loop.hpp"
+
+namespace flockxr::team {
+
+ControlLoop::ControlLoop(const ControlLoopConfig& config)
+    : config_(config), admittance_(config.admittance), team_(config.team) {}
+
+void ControlLoop::set_plan(const planner::Trajectory& plan, const Eigen::Vector3d& p_bar) {
+  reference_.set_path(plan, p_bar);
+  if (started_) admittance_.rebase(reference_.position());
+}
+
+void ControlLoop::clear_plan() {
+  reference_.set_path(planner::Trajectory{}, admittance_.state().p_c);
+  if (started_) admittance_.rebase(reference_.position());
+}
+
+Eigen::Vector3d ControlLoop::repulsion_at(const Eigen::Vector3d& p, const VoxelSource* voxels,
+                                          const admittance::RepulsionConfig& law) {
+  if (voxels == nullptr) return Eigen::Vector3d::Zero();
+  scratch_.clear();
+  voxels->occupied_within(p, law.horizon_m + law.voxel_size_m, scratch_);
+  return admittance::repulsion_force(p, scratch_, law);
+}
+
+ControlStep ControlLoop::step(std::span<const AgentState> agents, const std::optional<Marker>& marker,
+                              const VoxelSource* voxels, double dt) {
+  ControlStep out;
+  if (agents.empty()) return out;
+  for (const AgentState& a : agents) {
+    out.p_bar += a.p;
+    out.v_bar += a.v;
+  }
+  out.p_bar /= static_cast<double>(agents.size());
+  out.v_bar /= static_cast<double>(agents.size());
+
+  out.p_r = reference_.update(out.p_bar);
+  if (!started_) {
+    admittance_.reset(out.p_bar, out.p_r);
+    team_.reset(agents);
+    started_ = true;
+  }
+  if (marker) out.user_force_n = admittance::user_force(marker->p, marker->v, out.p_bar, out.v_bar, config_.user);
+  out.repulsion_n = repulsion_at(admittance_.state().p_c, voxels, config_.repulsion);
+  const auto& vac = admittance_.step(out.p_r, reference_.direction(), out.user_force_n, out.repulsion_n, dt);
+  out.p_c = vac.p_c;
+  out.v_c = vac.v_c;
+
+  agent_repulsion_.resize(agents.size());
+  for (std::size_t i = 0; i < agents.size(); ++i) agent_repulsion_[i] = repulsion_at(agents[i].p, voxels, config_.agent_repulsion);
+  out.commands = team_.step(agents, out.p_c, out.v_c, agent_repulsion_, dt);
+  return out;
+}
+
+}  // namespace flockxr::team

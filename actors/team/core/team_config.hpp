@@ -1,0 +1,27 @@
+#pragma once
+
+namespace flockxr::team {
+
+/// Parameters of the team law (paper eq. 5-6, Section IV-B defaults).
+struct TeamConfig {
+  double desired_distance_m = 1.5;    ///< d_ref [m]
+  double interaction_radius_m = 5.0;  ///< R [m]: agents farther apart do not interact
+  double cohesion_gain = 1.0;         ///< alpha [1/s^2]
+  double consensus_gain = 0.3;        ///< beta [1/s]
+  double tracking_kp = 2.0;           ///< Kp [1/s^2] toward the migration point
+  double tracking_kv = 1.5;           ///< Kv [1/s]
+  double sigma_epsilon = 0.08;        ///< epsilon of the sigma-norm
+  double bump_h = 0.1;                ///< h of the cutoff rho_h, in (0, 1) (not the planner's horizon)
+  double max_accel_mps2 = 2.0;        ///< |a_ref| saturation [m/s^2]
+  double max_speed_mps = 1.0;         ///< |v| saturation of the commanded motion [m/s]
+  /// Mass [kg] turning the per-agent repulsion force F_rep,i [N] into an acceleration
+  /// (the paper's real drone weighs 1.508 kg).
+  double agent_mass_kg = 1.5;
+  /// A command that drifted farther than this from the measured drone restarts from it [m].
+  double max_command_drift_m = 0.5;
+};
+
+/// Empty when usable, otherwise the reason.
+const char* validate(const TeamConfig& config);
+
+}  // namespace flockxr::team

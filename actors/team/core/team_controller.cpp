@@ -1,0 +1,84 @@
+#include "team/core/team_controller.hpp"
+
+#include "team/core/cohesion.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace flockxr::team {
+
+const char* validate(const TeamConfig& c) {
+  auto positive = [](double x) { return std::isfinite(x) && x > 0.0; };
+  auto non_negative = [](double x) { return std::isfinite(x) && x >= 0.0; };
+  if (!positive(c.desired_distance_m) || !positive(c.interaction_radius_m)) return "distances must be > 0";
+  if (c.desired_distance_m >= c.interaction_radius_m) return "desired_distance_m must be below interaction_radius_m";
+  if (!non_negative(c.cohesion_gain) || !non_negative(c.consensus_gain) || !non_negative(c.tracking_kp) ||
+      !non_negative(c.tracking_kv))
+    return "gains must be >= 0";
+  if (!positive(c.sigma_epsilon)) return "sigma_epsilon must be > 0";
+  if (!(c.bump_h > 0.0 && c.bump_h < 1.0)) return "bump_h must be in (0, 1)";
+  if (!positive(c.max_accel_mps2) || !positive(c.max_speed_mps) || !positive(c.agent_mass_kg) ||
+      !positive(c.max_command_drift_m))
+    return "limits and mass must be > 0";
+  return "";
+}
+
+namespace {
+const TeamConfig& checked(const TeamConfig& c) {
+  if (const char* why = validate(c); why[0] != '\0') throw std::invalid_argument(why);
+  return c;
+}
+
+Eigen::Vector3d clamp_norm(const Eigen::Vector3d& x, double limit) {
+  const double n = x.norm();
+  return n > limit ? Eigen::Vector3d(x * (limit / n)) : x;
+}
+}  // namespace
+
+TeamController::TeamController(const TeamConfig& config) : config_(checked(config)) {}
+
+void TeamController::reset(std::span<const AgentState> agents) {
+  commands_.resize(agents.size());
+  for (std::size_t i = 0; i < agents.size(); ++i) commands_[i] = {agents[i].p, agents[i].v, Eigen::Vector3d::Zero()};
+}
+
+std::span<const AgentCommand> TeamController::step(std::span<const AgentState> agents, const Eigen::Vector3d& p_c,
+                                                   const Eigen::Vector3d& v_c,
+                                                   std::span<const Eigen::Vector3d> repulsion_n, double dt) {
+  if (agents.size() != commands_.size()) reset(agents);
+  if (!(dt > 0.0) || !std::isfinite(dt) || !p_c.allFinite() || !v_c.allFinite()) return commands_;
+  const std::size_t n = agents.size();
+  positions_.resize(n);
+
+  const TeamConfig& c = config_;
+  // The law runs on the commanded references (a virtual team that integrates its own
+  // accelerations exactly); a reference that drifted from its drone restarts from it.
+  for (std::size_t i = 0; i < n; ++i) {
+    AgentCommand& cmd = commands_[i];
+    if ((cmd.p - agents[i].p).norm() > c.max_command_drift_m) cmd = {agents[i].p, agents[i].v, Eigen::Vector3d::Zero()};
+    positions_[i] = cmd.p;
+  }
+  grid_.build(positions_, c.interaction_radius_m);
+  accelerations_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const AgentCommand& me = commands_[i];
+    Eigen::Vector3d a = c.tracking_kp * (p_c - me.p) + c.tracking_kv * (v_c - me.v);
+    Eigen::Vector3d velocity_sum = Eigen::Vector3d::Zero();
+    grid_.for_each_neighbor(i, c.interaction_radius_m, [&](std::size_t j) {
+      a += cohesion(commands_[j].p - me.p, c);
+      velocity_sum += commands_[j].v - me.v;
+    });
+    a += c.consensus_gain * velocity_sum;
+    if (i < repulsion_n.size() && repulsion_n[i].allFinite()) a += repulsion_n[i] / c.agent_mass_kg;
+    accelerations_[i] = clamp_norm(a, c.max_accel_mps2);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    AgentCommand& cmd = commands_[i];
+    cmd.a = accelerations_[i];
+    cmd.v = clamp_norm(cmd.v + cmd.a * dt, c.max_speed_mps);
+    cmd.p += cmd.v * dt;
+  }
+  return commands_;
+}
+
+}  // namespace flockxr::team

@@ -1,0 +1,62 @@
+#pragma once
+
+#include "team/core/neighbor_grid.hpp"
+#include "team/core/team_config.hpp"
+
+#include <Eigen/Core>
+
+#include <span>
+#include <vector>
+
+namespace flockxr::team {
+
+/// Measured state of one drone, inertial frame.
+struct AgentState {
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();  ///< [m]
+  Eigen::Vector3d v = Eigen::Vector3d::Zero();  ///< [m/s]
+};
+
+/// What one drone is told to do: the commanded position p_c,i with its velocity and the
+/// reference acceleration as feed-forward.
+struct AgentCommand {
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();  ///< p_c,i [m]
+  Eigen::Vector3d v = Eigen::Vector3d::Zero();  ///< [m/s]
+  Eigen::Vector3d a = Eigen::Vector3d::Zero();  ///< saturated a_i^ref [m/s^2]
+};
+
+/// The paper's team law (eq. 5): for each agent
+///   a_i = sum_j phi(p_ji) + beta sum_j (v_j - v_i) + Kp (p_c - p_i) + Kv (v_c - v_i) + F_rep,i / m
+/// over the neighbours within R, then saturated and integrated twice into the command
+/// (p_c,i, v_c,i) with the speed saturated. p_i and v_i are the commanded references: the
+/// law integrates its own double integrators exactly (no drone lag inside the loop, so its
+/// gains mean what the paper's mean), and every drone's controller tracks its reference. A
+/// reference farther than max_command_drift_m from its measured drone (a real drone held
+/// back, a gust) restarts from the drone, so the team never commands what a drone cannot
+/// follow.
+class TeamController {
+ public:
+  /// Throws std::invalid_argument when validate(config) is not empty.
+  explicit TeamController(const TeamConfig& config = {});
+
+  /// One step of `dt_s` [s] for `agents`, toward migration point `p_c` [m] moving at `v_c`
+  /// [m/s], with per-agent repulsion forces `repulsion_n` [N] (empty: none; otherwise one per
+  /// agent). When the number of agents changes, every command restarts from its drone.
+  std::span<const AgentCommand> step(std::span<const AgentState> agents, const Eigen::Vector3d& p_c,
+                                     const Eigen::Vector3d& v_c, std::span<const Eigen::Vector3d> repulsion_n,
+                                     double dt_s);
+
+  /// Commands restart from the measured states (e.g. after a hold).
+  void reset(std::span<const AgentState> agents);
+
+  std::span<const AgentCommand> commands() const { return commands_; }
+  const TeamConfig& config() const { return config_; }
+
+ private:
+  TeamConfig config_;
+  NeighborGrid grid_;
+  std::vector<Eigen::Vector3d> positions_;
+  std::vector<AgentCommand> commands_;
+  std::vector<Eigen::Vector3d> accelerations_;
+};
+
+}  // namespace flockxr::team

@@ -1,0 +1,67 @@
+// flockxr-experiment: the paper's experiment (Section IV, Table II, Fig. 4) in simulation.
+#include "metrics.hpp"
+#include "mission.hpp"
+#include "report.hpp"
+#include "sim/scenario/scenario.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#ifndef FLOCKXR_DEFAULT_SCENARIO
+#define FLOCKXR_DEFAULT_SCENARIO "deploy/scenarios/paper.yaml"
+#endif
+
+int main(int argc, char** argv) {
+  using namespace flockxr;
+  CLI::App app{"Runs the paper's experiment: baseline (J_usr off) against shared control (J_usr on)."};
+  std::string out_dir, scenario_path = FLOCKXR_DEFAULT_SCENARIO;
+  int seeds = 1;
+  app.add_option("--out", out_dir, "Directory for table.csv, table.md, runs.csv and the SVG plots")->required();
+  app.add_option("--scenario", scenario_path, "Scenario file (YAML)")->capture_default_str();
+  app.add_option("--seeds", seeds, "Runs per condition, one per sensor-noise seed")->check(CLI::Range(1, 1000));
+  CLI11_PARSE(app, argc, argv);
+
+  const auto loaded = sim::load_scenario(scenario_path);
+  if (!loaded.scenario) {
+    std::cerr << "flockxr-experiment: " << loaded.error << "\n";
+    return 2;
+  }
+  const sim::Scenario& scenario = *loaded.scenario;
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec) {
+    std::cerr << "flockxr-experiment: cannot create " << out_dir << ": " << ec.message() << "\n";
+    return 2;
+  }
+
+  std::vector<experiment::Metrics> baseline, shared;
+  experiment::RunLog first_baseline, first_shared;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    for (const auto condition : {experiment::Condition::kBaseline, experiment::Condition::kShared}) {
+      auto log = experiment::run_mission(scenario, condition, static_cast<unsigned>(seed));
+      const auto m = experiment::compute_metrics(log);
+      std::printf("seed %d/%d %-8s %s in %6.1f s  min obstacle %.2f m  min inter-agent %.2f m  mean |F_usr| %.2f N  "
+                  "plans %zu (%zu failed, %.1f ms mean)\n",
+                  seed, seeds, experiment::to_string(condition), log.reached_goal ? "reached the goal" : "did NOT reach",
+                  m.time_to_goal_s, m.min_obstacle_distance_m, m.min_inter_agent_distance_m, m.mean_user_force_n,
+                  log.plans, log.failed_plans, log.plans ? log.plan_ms_total / static_cast<double>(log.plans) : 0.0);
+      std::fflush(stdout);
+      (condition == experiment::Condition::kBaseline ? baseline : shared).push_back(m);
+      if (seed == 1) (condition == experiment::Condition::kBaseline ? first_baseline : first_shared) = std::move(log);
+    }
+  }
+  if (auto e = experiment::write_tables(out_dir, baseline, shared); !e.empty()) {
+    std::cerr << "flockxr-experiment: " << e << "\n";
+    return 1;
+  }
+  if (auto e = experiment::write_plots(out_dir, scenario, first_baseline, first_shared); !e.empty()) {
+    std::cerr << "flockxr-experiment: " << e << "\n";
+    return 1;
+  }
+  std::printf("wrote %s/table.csv, table.md, runs.csv, trajectories.svg, obstacle_distance.svg, inter_agent_distance.svg\n",
+              out_dir.c_str());
+  return 0;
+}

@@ -1,0 +1,39 @@
+#pragma once
+
+#include "mission.hpp"
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace flockxr::experiment {
+
+/// The rows of the paper's Table II (plus whether the goal was reached), in table order.
+struct Metrics {
+  double distance_traveled_m = 0.0;         ///< mean over drones of the path length
+  double time_to_goal_s = 0.0;              ///< until the barycentre is within the tolerance
+  double mean_velocity_mps = 0.0;           ///< distance_traveled_m / time_to_goal_s
+  double min_obstacle_distance_m = 0.0;     ///< drone centre to the true obstacle surfaces
+  double min_inter_agent_distance_m = 0.0;  ///< between drone centres
+  double mean_user_force_n = 0.0;           ///< mean |F_usr| over the run
+  double reached_goal = 0.0;                ///< 1 or 0
+};
+
+/// Row names, as in table.csv.
+inline constexpr std::array<const char*, 7> kMetricNames = {
+    "distance_traveled_m",        "time_to_goal_s",     "mean_velocity_mps", "min_obstacle_distance_m",
+    "min_inter_agent_distance_m", "mean_user_force_n", "reached_goal"};
+
+/// The metric values in kMetricNames order.
+std::array<double, 7> values(const Metrics& m);
+
+Metrics compute_metrics(const RunLog& log);
+
+/// Mean and (sample) standard deviation of each metric over runs.
+struct MetricSummary {
+  std::array<double, 7> mean{};
+  std::array<double, 7> stddev{};
+};
+MetricSummary summarize(const std::vector<Metrics>& runs);
+
+}  // namespace flockxr::experiment

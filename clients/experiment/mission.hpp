@@ -1,0 +1,46 @@
+#pragma once
+
+#include "sim/scenario/scenario.hpp"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <vector>
+
+namespace flockxr::experiment {
+
+/// The experiment's two conditions; the only difference is J_usr in the planner.
+enum class Condition { kBaseline, kShared };
+const char* to_string(Condition c);
+
+/// One logged instant of a run.
+struct Sample {
+  double t_s = 0.0;
+  std::vector<Eigen::Vector3d> drones;       ///< positions [m]
+  std::vector<double> obstacle_distance_m;   ///< per drone, to the true geometry
+  std::vector<double> pair_distance_m;       ///< per pair (0,1), (0,2), ..., (1,2), ...
+  Eigen::Vector3d p_bar = Eigen::Vector3d::Zero();
+  Eigen::Vector3d p_c = Eigen::Vector3d::Zero();
+  Eigen::Vector3d marker = Eigen::Vector3d::Zero();
+  double user_force_n = 0.0;                 ///< |F_usr|
+};
+
+/// A whole run: samples at the loop rate, plan statistics and whether the goal was reached.
+struct RunLog {
+  Condition condition = Condition::kShared;
+  unsigned seed = 0;
+  std::vector<Sample> samples;
+  bool reached_goal = false;
+  double time_to_goal_s = 0.0;  ///< or the run's duration when not reached
+  std::size_t plans = 0;
+  std::size_t failed_plans = 0;
+  double plan_ms_total = 0.0;
+};
+
+/// Runs the scenario closed-loop, faster than real time and deterministic for a seed:
+/// simulated drones with depth sensors fill the map (which starts empty), the planner replans
+/// on its period (and early when the pull changes), the control loop turns the scripted
+/// operator's marker and the plan into commands, the drones' dynamics follow them.
+RunLog run_mission(const sim::Scenario& scenario, Condition condition, unsigned seed);
+
+}  // namespace flockxr::experiment

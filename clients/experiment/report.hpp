@@ -1,0 +1,23 @@
+#pragma once
+
+#include "metrics.hpp"
+#include "mission.hpp"
+#include "sim/scenario/scenario.hpp"
+
+#include <string>
+#include <vector>
+
+namespace flockxr::experiment {
+
+/// Writes DIR/table.csv (header metric,baseline,shared; means over seeds), DIR/table.md (the
+/// paper's Table II beside ours, mean +- std over seeds) and DIR/runs.csv (every run).
+/// Returns an empty string or the reason a file could not be written.
+std::string write_tables(const std::string& dir, const std::vector<Metrics>& baseline,
+                         const std::vector<Metrics>& shared);
+
+/// Writes the Fig. 4 plots of one run per condition: trajectories.svg (coloured by |F_usr|),
+/// obstacle_distance.svg and inter_agent_distance.svg, each with a baseline and a shared panel.
+std::string write_plots(const std::string& dir, const sim::Scenario& scenario, const RunLog& baseline,
+                        const RunLog& shared);
+
+}  // namespace flockxr::experiment

@@ -2,6 +2,7 @@
 add_executable(flockxr-bench
   scenes.cpp
   map_bench.cpp
-  planner_bench.cpp)
-target_link_libraries(flockxr-bench PRIVATE flockxr::map flockxr::planner flockxr::sim octomap
+  planner_bench.cpp
+  team_bench.cpp)
+target_link_libraries(flockxr-bench PRIVATE flockxr::map flockxr::planner flockxr::sim flockxr::team octomap
   benchmark::benchmark benchmark::benchmark_main flockxr::options)

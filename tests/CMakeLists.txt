@@ -13,3 +13,12 @@ doctest_discover_tests(flockxr_map_tests TEST_PREFIX "map: ")
 add_executable(flockxr_planner_tests planner/primitive_test.cpp planner/heuristic_test.cpp planner/planner_test.cpp)
 target_link_libraries(flockxr_planner_tests PRIVATE flockxr::planner flockxr_test_support flockxr_doctest_main flockxr::options)
 doctest_discover_tests(flockxr_planner_tests TEST_PREFIX "planner: ")
+
+add_executable(flockxr_control_tests admittance/admittance_test.cpp team/team_test.cpp)
+target_link_libraries(flockxr_control_tests PRIVATE flockxr::admittance flockxr::team flockxr_doctest_main flockxr::options)
+doctest_discover_tests(flockxr_control_tests TEST_PREFIX "control: ")
+
+add_executable(flockxr_sim_tests sim/sim_test.cpp)
+target_compile_definitions(flockxr_sim_tests PRIVATE FLOCKXR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(flockxr_sim_tests PRIVATE flockxr::sim flockxr::scenario flockxr_doctest_main flockxr::options)
+doctest_discover_tests(flockxr_sim_tests TEST_PREFIX "sim: ")

@@ -57,6 +57,23 @@ bool pull_changed(const Eigen::Vector3d& now, const Eigen::Vector3d& planned, co
   return cos_angle < std::cos(loop.replan_force_angle_deg * M_PI / 180.0);
 }
 
+/// Where a replan starts: on the current plan at the reference p_r with the team's velocity,
+/// so that consecutive plans join where the team is along the path and the pull bends the
+/// plan only through J_usr (not by dragging the start sideways); from the barycentre itself
+/// when there is no plan or the team is far from it.
+planner::State replan_start(const admittance::PathReference& reference, const Eigen::Vector3d& p_bar,
+                            const Eigen::Vector3d& v_bar, double max_gap_m) {
+  planner::State start;
+  if (reference.has_path() && (reference.position() - p_bar).norm() <= max_gap_m) {
+    start.p = reference.position();
+    start.v = v_bar;
+    return start;
+  }
+  start.p = p_bar;
+  start.v = v_bar;
+  return start;
+}
+
 }  // namespace
 
 RunLog run_mission(const sim::Scenario& sc, Condition condition, unsigned seed) {
@@ -112,13 +129,13 @@ RunLog run_mission(const sim::Scenario& sc, Condition condition, unsigned seed) 
       next_cloud += cloud_period;
     }
 
-    const Eigen::Vector3d& marker = person.update(dt, p_bar);
+    const auto plan_point = control.reference().point_ahead(person.current_lead_m());
+    const Eigen::Vector3d& marker = person.update(dt, p_bar, plan_point);
     const Eigen::Vector3d pull = admittance::user_force(marker, person.velocity(), p_bar, v_bar, sc.control.user);
     if (t + 1e-9 >= next_plan || pull_changed(pull, planned_force, sc.loop)) {
       planner::PlanRequest request;
-      request.start.p = p_bar;
-      request.start.v = v_bar;
-      request.start.p.z() = std::clamp(p_bar.z(), planner_config.z_min_m, planner_config.z_max_m);
+      request.start = replan_start(control.reference(), p_bar, v_bar, sc.loop.replan_from_team_m);
+      request.start.p.z() = std::clamp(request.start.p.z(), planner_config.z_min_m, planner_config.z_max_m);
       request.final_goal = sc.goal;
       request.user_force_n = pull;
       const auto t0 = std::chrono::steady_clock::now();

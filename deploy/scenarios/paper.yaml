@@ -13,15 +13,16 @@ drones:                          # an equilateral triangle of side 1.5 m (= d_re
 
 world:                           # the true geometry; the drones see it only through their sensors
   floor: true
-  boxes:                         # two columns with a 1.2 m gap around the straight line to G
-    - {min: [2.4, 0.5, 0.0], max: [3.0, 1.3, 2.5]}
-    - {min: [2.4, -1.5, 0.0], max: [3.0, -0.7, 2.5]}
+  boxes:                         # two columns with a 1.6 m gap around the straight line to G
+    - {min: [2.4, 0.7, 0.0], max: [3.0, 1.5, 2.5]}
+    - {min: [2.4, -1.7, 0.0], max: [3.0, -0.9, 2.5]}
 
 loop:
   control_rate_hz: 50            # team loop
   replan_period_s: 2.0           # the paper replans every two seconds
   replan_force_angle_deg: 30     # ... and early when the pull turns this much
   replan_force_change_n: 0.5     # ... or changes this much [N]
+  replan_from_team_m: 1.0        # replans start on the plan at p_r unless the team is this far off it
   max_duration_s: 150
   goal_tolerance_m: 0.5
 
@@ -41,7 +42,7 @@ planner:                         # Section IV-B
   rho_usr: 35.0                  # 0 switches J_usr off (the baseline)
   tau_s: 0.8
   goal_tolerance_m: 0.5
-  robot_radius_m: 0.3
+  robot_radius_m: 0.5            # the barycentre keeps this clear: room for the team around it
   z_min_m: 0.6                   # an altitude band the drones' cameras observe
   z_max_m: 1.4
   unknown_is_free: true
@@ -104,12 +105,13 @@ sensor:                          # D455-like depth camera, 160 x 120 rays, 3 m
   range_noise_m: 0.01
   rate_hz: 10
 
-operator:                        # the scripted operator of Fig. 3: drags the marker round the obstacles
-  start_delay_s: 3.0
-  leash_m: 1.2
-  waypoints:
-    - {p: [1.4, 0.2, 1.0], speed_mps: 0.3}
-    - {p: [2.2, 2.0, 1.0], speed_mps: 0.3}
-    - {p: [3.4, 2.0, 1.0], speed_mps: 0.3}
-    - {p: [4.6, 0.4, 1.0], speed_mps: 0.3}
-    - {p: [5.5, -0.1, 1.0], speed_mps: 0.3}
+operator:                        # the scripted operator of Fig. 3
+  start_delay_s: 2.0
+  leash_m: 1.2                   # the marker waits when it is this far ahead of the team [m]
+  steps:
+    # t ~ 2-8 s: drags the team along the plan the planner offers
+    - {kind: follow_plan, lead_m: 1.0, speed_mps: 0.4, duration_s: 6.0}
+    # then suggests a safer way, round the left obstacle (the paper's t = 15 s)
+    - {kind: waypoint, p: [2.0, 2.2, 1.0], speed_mps: 0.5, hold_s: 2.0, duration_s: 6.0}
+    # and from then on follows whatever plan the planner now offers, to the goal
+    - {kind: follow_plan, lead_m: 1.0, speed_mps: 0.4}

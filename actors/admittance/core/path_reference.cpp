@@ -42,6 +42,15 @@ Eigen::Vector3d PathReference::update(const Eigen::Vector3d& p_bar) {
   return p_r_;
 }
 
+std::optional<Eigen::Vector3d> PathReference::point_ahead(double distance_m) const {
+  if (path_.empty()) return std::nullopt;
+  for (double s = s_; s < path_.duration_s(); s += step_s_) {
+    const Eigen::Vector3d p = path_.at(s).p;
+    if ((p - p_r_).norm() >= distance_m) return p;
+  }
+  return path_.at(path_.duration_s()).p;
+}
+
 Eigen::Vector3d PathReference::direction() const {
   if (path_.empty()) return Eigen::Vector3d::Zero();
   const Eigen::Vector3d v = path_.at(s_).v;

@@ -4,6 +4,8 @@
 
 #include <Eigen/Core>
 
+#include <optional>
+
 namespace flockxr::admittance {
 
 /// The reference p_r of the admittance controller: the barycentre projected onto the
@@ -26,6 +28,9 @@ class PathReference {
   const Eigen::Vector3d& position() const { return p_r_; }
   /// Unit direction of the plan at p_r (zero without a path or where the plan is at rest).
   Eigen::Vector3d direction() const;
+  /// The first point of the plan at least `distance_m` [m] from p_r (straight line), or the
+  /// plan's end; none without a plan.
+  std::optional<Eigen::Vector3d> point_ahead(double distance_m) const;
   /// Plan time of p_r [s].
   double plan_time_s() const { return s_; }
   bool has_path() const { return !path_.empty(); }

@@ -4,7 +4,20 @@
 
 namespace flockxr::sim {
 
-const Eigen::Vector3d& ScriptedOperator::update(double dt, const Eigen::Vector3d& p_bar) {
+double ScriptedOperator::current_lead_m() const { return finished() ? 0.0 : script_.steps[next_].lead_m; }
+
+void ScriptedOperator::move_toward(const Eigen::Vector3d& target, double speed, double dt, const Eigen::Vector3d& p_bar) {
+  const Eigen::Vector3d to_go = target - p_;
+  const double distance = to_go.norm();
+  if (distance < 1e-9) return;
+  const double step = std::min(distance, std::max(speed, 1e-6) * dt);
+  const Eigen::Vector3d candidate = p_ + to_go * (step / distance);
+  // A hand on a leash: never farther from the team than the leash, unless coming back.
+  if ((candidate - p_bar).norm() <= script_.leash_m || (candidate - p_bar).norm() < (p_ - p_bar).norm()) p_ = candidate;
+}
+
+const Eigen::Vector3d& ScriptedOperator::update(double dt, const Eigen::Vector3d& p_bar,
+                                                const std::optional<Eigen::Vector3d>& plan_point) {
   if (!started_) {
     p_ = p_bar;
     started_ = true;
@@ -12,19 +25,29 @@ const Eigen::Vector3d& ScriptedOperator::update(double dt, const Eigen::Vector3d
   const Eigen::Vector3d before = p_;
   clock_s_ += dt;
   if (clock_s_ >= script_.start_delay_s && !finished()) {
-    if (hold_left_s_ > 0.0) {
-      hold_left_s_ -= dt;
-    } else {
-      const MarkerWaypoint& w = script_.waypoints[next_];
-      const Eigen::Vector3d to_go = w.p - p_;
-      const double distance = to_go.norm();
-      const double step = std::min(distance, std::max(w.speed_mps, 1e-6) * dt);
-      const Eigen::Vector3d candidate = distance > 1e-9 ? Eigen::Vector3d(p_ + to_go * (step / distance)) : p_;
-      // A hand on a leash: no further from the team than the leash (but never pulled back).
-      if ((candidate - p_bar).norm() <= script_.leash_m || (candidate - p_bar).norm() < (p_ - p_bar).norm()) p_ = candidate;
-      if ((w.p - p_).norm() < 1e-6) {
-        hold_left_s_ = w.hold_s;
+    const OperatorStep& step = script_.steps[next_];
+    step_clock_s_ += dt;
+    if (step.kind == OperatorStep::Kind::kFollowPlan) {
+      if (plan_point) move_toward(*plan_point, step.speed_mps, dt, p_bar);
+      if (step_clock_s_ >= step.duration_s) {
         ++next_;
+        step_clock_s_ = 0.0;
+      }
+    } else if (hold_left_s_ > 0.0) {
+      hold_left_s_ -= dt;
+      if (hold_left_s_ <= 0.0) {
+        ++next_;
+        step_clock_s_ = 0.0;
+      }
+    } else {
+      move_toward(step.p, step.speed_mps, dt, p_bar);
+      // Reached, or given up on after duration_s (a hand on a leash that cannot get there).
+      if ((step.p - p_).norm() < 1e-6 || step_clock_s_ >= step.duration_s) {
+        hold_left_s_ = step.hold_s;
+        if (hold_left_s_ <= 0.0) {
+          ++next_;
+          step_clock_s_ = 0.0;
+        }
       }
     }
   }

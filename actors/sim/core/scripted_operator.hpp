@@ -2,22 +2,31 @@
 
 #include <Eigen/Core>
 
+#include <optional>
 #include <vector>
 
 namespace flockxr::sim {
 
-/// One stop of the scripted marker.
-struct MarkerWaypoint {
-  Eigen::Vector3d p = Eigen::Vector3d::Zero();  ///< [m]
-  double speed_mps = 0.3;                        ///< marker speed on the way here [m/s], > 0
-  double hold_s = 0.0;                           ///< pause here before the next one [s]
+/// One step of the scripted operator's script.
+struct OperatorStep {
+  enum class Kind {
+    kWaypoint,    ///< drag the marker to `p` (for at most `duration_s`), then wait `hold_s`
+    kFollowPlan,  ///< drag the marker along the current plan, `lead_m` ahead of the team, for `duration_s`
+  };
+  Kind kind = Kind::kWaypoint;
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();  ///< waypoint [m]
+  double speed_mps = 0.3;                        ///< hand speed [m/s], > 0
+  double hold_s = 0.0;                           ///< pause after a waypoint [s]
+  double lead_m = 1.0;                           ///< how far ahead on the plan [m]
+  /// How long to follow the plan, or the most time spent reaching a waypoint [s].
+  double duration_s = 1e9;
 };
 
 /// A person dragging the marker: it starts on the barycentre, waits `start_delay_s`, then
-/// moves through the waypoints; like a hand on a leash it waits whenever it is more than
-/// `leash_m` ahead of the team's barycentre.
+/// works through the steps; like a hand on a leash it never gets farther than `leash_m`
+/// ahead of the team's barycentre (it waits for the team).
 struct OperatorScript {
-  std::vector<MarkerWaypoint> waypoints;
+  std::vector<OperatorStep> steps;
   double start_delay_s = 2.0;
   double leash_m = 1.0;
 };
@@ -27,22 +36,29 @@ class ScriptedOperator {
  public:
   explicit ScriptedOperator(OperatorScript script) : script_(std::move(script)) {}
 
-  /// Advances by `dt_s` [s] given the team's barycentre [m]; returns the marker position.
-  /// The first call puts the marker on the barycentre.
-  const Eigen::Vector3d& update(double dt_s, const Eigen::Vector3d& p_bar);
+  /// Advances by `dt_s` [s] given the team's barycentre [m] and, for plan-following steps,
+  /// the point of the current plan `lead_m` ahead of the team (none: the marker waits).
+  /// Returns the marker position; the first call puts it on the barycentre.
+  const Eigen::Vector3d& update(double dt_s, const Eigen::Vector3d& p_bar,
+                                const std::optional<Eigen::Vector3d>& plan_point = std::nullopt);
 
+  /// Lead distance wanted by the current step (for the caller's plan_point) [m].
+  double current_lead_m() const;
   const Eigen::Vector3d& position() const { return p_; }
   /// Marker velocity over the last update [m/s].
   const Eigen::Vector3d& velocity() const { return v_; }
-  /// True once the last waypoint was reached.
-  bool finished() const { return next_ >= script_.waypoints.size(); }
+  /// True once every step is done.
+  bool finished() const { return next_ >= script_.steps.size(); }
 
  private:
+  void move_toward(const Eigen::Vector3d& target, double speed, double dt, const Eigen::Vector3d& p_bar);
+
   OperatorScript script_;
   Eigen::Vector3d p_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d v_ = Eigen::Vector3d::Zero();
   bool started_ = false;
   double clock_s_ = 0.0;
+  double step_clock_s_ = 0.0;
   double hold_left_s_ = 0.0;
   std::size_t next_ = 0;
 };

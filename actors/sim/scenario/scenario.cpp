@@ -23,11 +23,10 @@ struct ScenarioError : std::runtime_error {
 class Section {
  public:
   Section(const YAML::Node& node, std::string path) : node_(node), path_(std::move(path)) {
-    if (node_ && !node_.IsMap()) fail("", "expected a mapping");
+    if (node_ && !node_.IsNull() && !node_.IsMap()) fail("", "expected a mapping");
   }
   ~Section() = default;
 
-  bool has(const std::string& key) const { return node_ && node_[key]; }
 
   void read(const std::string& key, double& out) {
     if (const auto n = get(key)) {
@@ -83,13 +82,16 @@ class Section {
     if (!n) fail(key, "is required");
     return n;
   }
+  /// The value at `key`, or an undefined node (false in a condition) when it is absent.
   YAML::Node get(const std::string& key) {
     read_.insert(key);
-    return node_ ? node_[key] : YAML::Node();
+    if (!node_ || !node_.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+    const YAML::Node& map = node_;  // const lookup: never inserts the key
+    return map[key];
   }
   /// Every key present was read.
   void finish() const {
-    if (!node_) return;
+    if (!node_ || !node_.IsMap()) return;
     for (const auto& kv : node_) {
       const std::string k = kv.first.as<std::string>();
       if (!read_.count(k)) fail(k, "is not a known key");
@@ -193,6 +195,7 @@ void read_loop(Section s, LoopConfig& c) {
   s.read("replan_period_s", c.replan_period_s);
   s.read("replan_force_angle_deg", c.replan_force_angle_deg);
   s.read("replan_force_change_n", c.replan_force_change_n);
+  s.read("replan_from_team_m", c.replan_from_team_m);
   s.read("max_duration_s", c.max_duration_s);
   s.read("goal_tolerance_m", c.goal_tolerance_m);
   require_positive(s, "control_rate_hz", c.control_rate_hz);
@@ -332,18 +335,31 @@ void read_operator(Section s, OperatorScript& c) {
   s.read("start_delay_s", c.start_delay_s);
   s.read("leash_m", c.leash_m);
   require_positive(s, "leash_m", c.leash_m);
-  if (const auto list = s.get("waypoints")) {
-    if (!list.IsSequence()) s.fail("waypoints", "expected a list");
+  if (const auto list = s.get("steps")) {
+    if (!list.IsSequence()) s.fail("steps", "expected a list");
     for (std::size_t i = 0; i < list.size(); ++i) {
-      Section w(list[i], s.child("waypoints[" + std::to_string(i) + "]"));
-      MarkerWaypoint wp;
-      w.require("p");
-      w.read("p", wp.p);
-      w.read("speed_mps", wp.speed_mps);
-      w.read("hold_s", wp.hold_s);
-      require_positive(w, "speed_mps", wp.speed_mps);
+      Section w(list[i], s.child("steps[" + std::to_string(i) + "]"));
+      OperatorStep step;
+      std::string kind = "waypoint";
+      w.read("kind", kind);
+      if (kind == "waypoint") {
+        step.kind = OperatorStep::Kind::kWaypoint;
+        w.require("p");
+      } else if (kind == "follow_plan") {
+        step.kind = OperatorStep::Kind::kFollowPlan;
+      } else {
+        w.fail("kind", "expected waypoint or follow_plan");
+      }
+      w.read("p", step.p);
+      w.read("speed_mps", step.speed_mps);
+      w.read("hold_s", step.hold_s);
+      w.read("lead_m", step.lead_m);
+      w.read("duration_s", step.duration_s);
+      require_positive(w, "speed_mps", step.speed_mps);
+      require_positive(w, "lead_m", step.lead_m);
+      require_positive(w, "duration_s", step.duration_s);
       w.finish();
-      c.waypoints.push_back(wp);
+      c.steps.push_back(step);
     }
   }
   s.finish();

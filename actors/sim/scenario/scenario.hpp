@@ -31,6 +31,9 @@ struct LoopConfig {
   /// magnitude changes by more than replan_force_change_n since the last plan.
   double replan_force_angle_deg = 30.0;
   double replan_force_change_n = 0.5;
+  /// A replan starts on the current plan at p_r (continuous plans) unless the barycentre is
+  /// farther than this from it; then it starts from the barycentre [m].
+  double replan_from_team_m = 1.0;
   double max_duration_s = 180.0;   ///< a run gives up after this [s]
   double goal_tolerance_m = 0.5;   ///< the barycentre within this of the goal ends a run [m]
 };

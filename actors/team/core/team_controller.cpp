@@ -60,12 +60,13 @@ std::span<const AgentCommand> TeamController::step(std::span<const AgentState> a
   }
   grid_.build(positions_, c.interaction_radius_m);
   accelerations_.resize(n);
+  const CohesionLaw cohesion_law(c);
   for (std::size_t i = 0; i < n; ++i) {
     const AgentCommand& me = commands_[i];
     Eigen::Vector3d a = c.tracking_kp * (p_c - me.p) + c.tracking_kv * (v_c - me.v);
     Eigen::Vector3d velocity_sum = Eigen::Vector3d::Zero();
     grid_.for_each_neighbor(i, c.interaction_radius_m, [&](std::size_t j) {
-      a += cohesion(commands_[j].p - me.p, c);
+      a += cohesion_law(commands_[j].p - me.p);
       velocity_sum += commands_[j].v - me.v;
     });
     a += c.consensus_gain * velocity_sum;

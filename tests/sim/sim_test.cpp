@@ -1,0 +1,141 @@
+#include "sim/core/depth_sensor.hpp"
+#include "sim/core/drone_dynamics.hpp"
+#include "sim/core/scripted_operator.hpp"
+#include "sim/core/world.hpp"
+#include "sim/scenario/scenario.hpp"
+
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <limits>
+
+using namespace flockxr::sim;
+using Eigen::Vector3d;
+
+TEST_CASE("rays hit boxes, cylinders and the floor at the right range") {
+  const World w({Box{Vector3d(2, -1, 0), Vector3d(3, 1, 2)}}, {Cylinder{Eigen::Vector2d(0, 3), 0.5, 0, 2}}, true);
+  CHECK(*w.raycast(Vector3d(0, 0, 1), Vector3d::UnitX(), 5.0) == doctest::Approx(2.0));
+  CHECK(*w.raycast(Vector3d(0, 0, 1), Vector3d::UnitY(), 5.0) == doctest::Approx(2.5));
+  CHECK(*w.raycast(Vector3d(0, 0, 1), -Vector3d::UnitZ(), 5.0) == doctest::Approx(1.0));
+  CHECK_FALSE(w.raycast(Vector3d(0, 0, 1), -Vector3d::UnitX(), 5.0).has_value());
+  CHECK_FALSE(w.raycast(Vector3d(0, 0, 1), Vector3d::UnitX(), 1.5).has_value());  // beyond the range
+  CHECK(w.distance_to_obstacles(Vector3d(1.5, 0, 1)) == doctest::Approx(0.5));
+  CHECK(w.distance_to_obstacles(Vector3d(0, 2, 1)) == doctest::Approx(0.5));
+  CHECK(w.inside_obstacle(Vector3d(2.5, 0, 1)));
+}
+
+TEST_CASE("the depth sensor sees a wall ahead in the body frame at D455-like density") {
+  const World w({Box{Vector3d(2, -5, 0), Vector3d(3, 5, 5)}}, {}, false);
+  const DepthSensor sensor;
+  std::mt19937 rng(1);
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translate(Vector3d(0, 0, 1));
+  T.rotate(Eigen::AngleAxisd(M_PI, Vector3d::UnitZ()));  // looking along -x: no wall there
+  const auto away = sensor.scan(w, T, rng);
+  CHECK(away.size() == 160u * 120u);  // misses reported at max range
+  for (const auto& p : away) CHECK(p.norm() > 3.0f);
+  const Eigen::Isometry3d ahead = Eigen::Translation3d(0, 0, 1) * Eigen::Isometry3d::Identity();
+  const auto hits = sensor.scan(w, ahead, rng);
+  std::size_t on_wall = 0;
+  for (const auto& p : hits) on_wall += std::abs((ahead * p.cast<double>()).x() - 2.0) < 1e-6;
+  CHECK(on_wall > 10000);
+}
+
+TEST_CASE("range noise is deterministic for a seed") {
+  const World w({Box{Vector3d(2, -5, 0), Vector3d(3, 5, 5)}}, {}, false);
+  DepthSensorConfig c;
+  c.range_noise_m = 0.02;
+  const DepthSensor sensor(c);
+  std::mt19937 a(9), b(9);
+  const Eigen::Isometry3d T = Eigen::Translation3d(0, 0, 1) * Eigen::Isometry3d::Identity();
+  const auto first = sensor.scan(w, T, a), second = sensor.scan(w, T, b);
+  REQUIRE(first.size() == second.size());
+  CHECK(first[5000] == second[5000]);
+  CHECK(std::abs(first[5000].norm() - std::sqrt(4.0f + first[5000].y() * first[5000].y() + first[5000].z() * first[5000].z())) < 0.5f);
+}
+
+TEST_CASE("drone dynamics track a command with a lag and respect their limits") {
+  DroneDynamicsConfig c;
+  DroneState s;
+  s.p = Vector3d(0, 0, 1);
+  const DroneCommand hover{Vector3d(1, 0, 1), Vector3d::Zero(), Vector3d::Zero()};
+  double fastest = 0.0;
+  for (int i = 0; i < 50 * 10; ++i) {
+    step_drone(s, hover, c, 0.02);
+    fastest = std::max(fastest, s.v.norm());
+    CHECK(s.a.norm() <= c.max_accel_mps2 + 1e-9);
+  }
+  CHECK((s.p - hover.p).norm() < 0.01);
+  CHECK(fastest <= c.max_speed_mps + 1e-9);
+  // One step after a step command, the achieved acceleration is still far from the demand.
+  DroneState fresh;
+  step_drone(fresh, hover, c, 0.02);
+  CHECK(fresh.a.x() < 0.2 * c.position_gain);
+  // A non-finite command holds the drone where it is.
+  DroneState held = s;
+  step_drone(held, DroneCommand{Vector3d(std::numeric_limits<double>::quiet_NaN(), 0, 0), {}, {}}, c, 0.02);
+  CHECK(held.p.allFinite());
+}
+
+TEST_CASE("the scripted operator waits on its leash and follows waypoints and the plan") {
+  OperatorScript script;
+  script.start_delay_s = 0.0;
+  script.leash_m = 1.0;
+  OperatorStep go;
+  go.p = Vector3d(3, 0, 1);
+  go.speed_mps = 1.0;
+  script.steps.push_back(go);
+  OperatorStep follow;
+  follow.kind = OperatorStep::Kind::kFollowPlan;
+  follow.duration_s = 5.0;
+  follow.speed_mps = 1.0;
+  script.steps.push_back(follow);
+  ScriptedOperator person(script);
+  const Vector3d team(0, 0, 1);
+  for (int i = 0; i < 300; ++i) person.update(0.01, team);
+  CHECK(person.position().x() == doctest::Approx(1.0).epsilon(0.02));  // held by the leash
+  for (int i = 0; i < 300; ++i) person.update(0.01, Vector3d(2.5, 0, 1));  // the team caught up
+  CHECK(person.position().x() == doctest::Approx(3.0));
+  for (int i = 0; i < 50; ++i) person.update(0.01, Vector3d(2.5, 0, 1), Vector3d(3, 0.5, 1));
+  CHECK(person.position().y() > 0.2);
+  for (int i = 0; i < 400; ++i) person.update(0.01, Vector3d(2.5, 0, 1), Vector3d(3, 0.5, 1));
+  CHECK(person.finished());
+}
+
+TEST_CASE("the paper's scenario file loads with its parameters") {
+  const auto loaded = load_scenario(FLOCKXR_SOURCE_DIR "/deploy/scenarios/paper.yaml");
+  REQUIRE_MESSAGE(loaded.scenario.has_value(), loaded.error);
+  const Scenario& s = *loaded.scenario;
+  CHECK(s.drones.size() == 3);
+  CHECK(s.goal.isApprox(Vector3d(5.5, -0.1, 1.0)));
+  CHECK(s.planner.horizon_m == 3.0);
+  CHECK(s.planner.primitive_duration_s == 1.3);
+  CHECK(s.planner.rho_usr == 35.0);
+  CHECK(s.control.team.desired_distance_m == 1.5);
+  CHECK(s.control.repulsion.max_force_n == 25.0);
+  CHECK(s.loop.control_rate_hz == 50.0);
+  CHECK(s.map.resolution_m == 0.2);
+  CHECK(s.world.boxes().size() == 2);
+  CHECK_FALSE(s.operator_script.steps.empty());
+}
+
+TEST_CASE("scenario errors name the key and the reason") {
+  auto r = parse_scenario("goal: [1, 2, 3]\ndrones: [{position: [0, 0, 1]}]\nplanner: {v_max_mps: fast}\n");
+  CHECK_FALSE(r.scenario);
+  CHECK(r.error.find("planner.v_max_mps: expected a number") != std::string::npos);
+  r = parse_scenario("goal: [1, 2, 3]\ndrones: [{position: [0, 0, 1]}]\nplaner: {}\n");
+  CHECK(r.error.find("planer: is not a known key") != std::string::npos);
+  r = parse_scenario("drones: [{position: [0, 0, 1]}]\n");
+  CHECK(r.error.find("goal: is required") != std::string::npos);
+  r = parse_scenario("goal: [1, 2]\ndrones: [{position: [0, 0, 1]}]\n");
+  CHECK(r.error.find("list of 3 numbers") != std::string::npos);
+  r = parse_scenario("goal: [1, 2, 3]\ndrones: [{id: a, position: [0, 0, 1]}, {id: a, position: [1, 0, 1]}]\n");
+  CHECK(r.error.find("used twice") != std::string::npos);
+  r = parse_scenario("goal: [1, 2, 3]\ndrones: [{position: [0, 0, 1]}]\nworld: {boxes: [{min: [-1, -1, 0], max: [1, 1, 2]}]}\n");
+  CHECK(r.error.find("inside an obstacle") != std::string::npos);
+  r = parse_scenario("goal: [1, 2, 3]\ndrones: [{position: [0, 0, 1]}]\nplanner: {input_levels: 4}\n");
+  CHECK(r.error.find("input_levels") != std::string::npos);
+  r = parse_scenario("goal: [1, 2, 3\n");
+  CHECK_FALSE(r.error.empty());
+  CHECK(load_scenario("/nonexistent.yaml").error.find("cannot be opened") != std::string::npos);
+}

@@ -22,3 +22,7 @@ add_executable(flockxr_sim_tests sim/sim_test.cpp)
 target_compile_definitions(flockxr_sim_tests PRIVATE FLOCKXR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(flockxr_sim_tests PRIVATE flockxr::sim flockxr::scenario flockxr_doctest_main flockxr::options)
 doctest_discover_tests(flockxr_sim_tests TEST_PREFIX "sim: ")
+
+# The experiment end to end (about 10 s).
+add_test(NAME "experiment: the paper's experiment writes its table and plots"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/experiment/experiment_test.sh $<TARGET_FILE:flockxr-experiment>)

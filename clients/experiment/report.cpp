@@ -34,6 +34,9 @@ std::vector<double> smooth(const std::vector<double>& v, std::size_t window) {
   return out;
 }
 
+/// Every how many samples a plot takes one, so that a figure stays near 600 points a line.
+std::size_t plot_stride(const RunLog& log) { return std::max<std::size_t>(1, log.samples.size() / 600); }
+
 const char* kPalette[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"};
 
 }  // namespace
@@ -106,15 +109,17 @@ std::string write_plots(const std::string& dir, const sim::Scenario& sc, const R
     for (const auto& b : sc.world.boxes()) p.rect(b.min.head<2>(), b.max.head<2>(), "#999");
     for (const auto& cyl : sc.world.cylinders()) p.circle(cyl.center_xy, cyl.radius_m, "#999");
     const std::size_t n = runs[c]->samples.empty() ? 0 : runs[c]->samples.front().drones.size();
+    const auto& samples = runs[c]->samples;
+    const std::size_t stride = plot_stride(*runs[c]);
     std::vector<double> force;
-    for (const Sample& s : runs[c]->samples) force.push_back(s.user_force_n);
+    for (std::size_t k = 0; k < samples.size(); k += stride) force.push_back(samples[k].user_force_n);
     for (std::size_t i = 0; i < n; ++i) {
       std::vector<Eigen::Vector2d> pts;
-      for (const Sample& s : runs[c]->samples) pts.push_back(s.drones[i].head<2>());
+      for (std::size_t k = 0; k < samples.size(); k += stride) pts.push_back(samples[k].drones[i].head<2>());
       p.colored_polyline(pts, force, 0.0, fmax);
     }
     std::vector<Eigen::Vector2d> marker;
-    for (const Sample& s : runs[c]->samples) marker.push_back(s.marker.head<2>());
+    for (std::size_t k = 0; k < samples.size(); k += stride) marker.push_back(samples[k].marker.head<2>());
     p.polyline(marker, "#e41a1c", 0.8);
     p.legend("marker p_u", "#e41a1c");
     p.dot(sc.goal.head<2>(), "#000", "G");
@@ -144,7 +149,8 @@ std::string write_plots(const std::string& dir, const sim::Scenario& sc, const R
         for (const Sample& s : samples) v.push_back(std::min(pairs ? s.pair_distance_m[k] : s.obstacle_distance_m[k], 1e3));
         v = smooth(v, 50);
         std::vector<Eigen::Vector2d> pts;
-        for (std::size_t j = 0; j < samples.size(); ++j) pts.emplace_back(samples[j].t_s, std::min(v[j], vmax));
+        for (std::size_t j = 0; j < samples.size(); j += plot_stride(*runs[c]))
+          pts.emplace_back(samples[j].t_s, std::min(v[j], vmax));
         p.polyline(pts, kPalette[k % 6]);
         p.legend(pairs ? "pair " + std::to_string(k) : "drone " + std::to_string(k), kPalette[k % 6]);
       }

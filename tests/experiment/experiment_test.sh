@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Runs flockxr-experiment on the paper's scenario (one seed) and checks what it writes:
+# the table's header and rows, both conditions reaching the goal, and the three plots.
+set -euo pipefail
+exe="$1"
+out="$(mktemp -d)"
+trap 'rm -rf "$out"' EXIT
+"$exe" --out "$out" --seeds 1 > "$out/log.txt"
+grep -q "seed 1/1 baseline" "$out/log.txt"
+grep -q "seed 1/1 shared" "$out/log.txt"
+[ "$(head -1 "$out/table.csv")" = "metric,baseline,shared" ]
+for row in distance_traveled_m time_to_goal_s mean_velocity_mps min_obstacle_distance_m \
+           min_inter_agent_distance_m mean_user_force_n reached_goal; do
+  grep -q "^$row," "$out/table.csv" || { echo "missing row $row"; exit 1; }
+done
+grep -q "^reached_goal,1.0000,1.0000$" "$out/table.csv" || { echo "a condition did not reach the goal"; cat "$out/table.csv"; exit 1; }
+for f in trajectories.svg obstacle_distance.svg inter_agent_distance.svg table.md runs.csv; do
+  [ -s "$out/$f" ] || { echo "missing $f"; exit 1; }
+done
+grep -q "<svg" "$out/trajectories.svg"
+# Bad input is refused with a reason and a non-zero exit.
+if "$exe" --out "$out" --scenario /nonexistent.yaml 2> "$out/err.txt"; then exit 1; fi
+grep -q "cannot be opened" "$out/err.txt"
+echo "experiment: 1 passed, 0 failed"

@@ -5,3 +5,14 @@ add_library(flockxr::options ALIAS flockxr_options)
 target_compile_features(flockxr_options INTERFACE cxx_std_20)
 target_compile_options(flockxr_options INTERFACE
   $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor>)
+
+# flockxr_add_core(<name> SOURCES <files...> [DEPENDS <public targets...>])
+# One pure core: a static library flockxr_<name> (alias flockxr::<name>) whose headers are
+# included as "<name>/core/...", with flockxr_options applied privately.
+function(flockxr_add_core name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
+  add_library(flockxr_${name} ${ARG_SOURCES})
+  add_library(flockxr::${name} ALIAS flockxr_${name})
+  target_include_directories(flockxr_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+  target_link_libraries(flockxr_${name} PUBLIC Eigen3::Eigen ${ARG_DEPENDS} PRIVATE flockxr::options)
+endfunction()

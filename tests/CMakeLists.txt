@@ -26,3 +26,7 @@ doctest_discover_tests(flockxr_sim_tests TEST_PREFIX "sim: ")
 # The experiment end to end (about 10 s).
 add_test(NAME "experiment: the paper's experiment writes its table and plots"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/experiment/experiment_test.sh $<TARGET_FILE:flockxr-experiment>)
+
+add_executable(flockxr_session_tests session/control_lease_test.cpp)
+target_link_libraries(flockxr_session_tests PRIVATE flockxr::session flockxr_doctest_main flockxr::options)
+doctest_discover_tests(flockxr_session_tests TEST_PREFIX "session: ")

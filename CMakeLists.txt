@@ -26,6 +26,7 @@ if(FLOCKXR_BUILD_TESTS)
 endif()
 
 add_subdirectory(actors)
+add_subdirectory(server)
 add_subdirectory(clients)
 if(FLOCKXR_BUILD_BENCH)
   find_package(benchmark REQUIRED)

@@ -7,6 +7,7 @@ packages=(
   cmake g++ ccache pkg-config
   libeigen3-dev liboctomap-dev libdynamicedt3d-dev
   libyaml-cpp-dev libcli11-dev
+  libflatbuffers-dev flatbuffers-compiler
   doctest-dev libbenchmark-dev
 )
 

@@ -1,0 +1,144 @@
+#pragma once
+
+#include "map/core/change_journal.hpp"
+#include "session/core/control_lease.hpp"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace flockxr::protocol {
+
+/// The protocol version this build speaks (Envelope.protocol_version).
+inline constexpr std::uint16_t kProtocolVersion = 1;
+
+/// Error codes on the wire (schema/flockxr.fbs ErrorCode).
+enum class ErrorCode : std::uint16_t {
+  kBadFrame = 0,
+  kUnknownType = 1,
+  kVersionMismatch = 2,
+  kUnauthorized = 3,
+  kNotHolder = 4,
+  kStaleEpoch = 5,
+  kInvalidValue = 6,
+  kOutOfGeofence = 7,
+  kRateLimited = 8,
+  kOversized = 9,
+  kSlowClient = 10,
+  kServerShutdown = 11,
+  kInternal = 12,
+};
+
+/// The lease operations of take_control.
+enum class ControlAction : std::uint8_t {
+  kAcquire = 0,
+  kKeepAlive = 1,
+  kRelease = 2,
+  kRequestTakeover = 3,
+  kGrantTakeover = 4,
+  kDenyTakeover = 5,
+  kForceTake = 6,
+};
+
+// What clients send (decoded and validated by decode_client_frame).
+
+struct Hello {
+  std::uint16_t protocol_version = kProtocolVersion;
+  std::string session;
+  session::Role role = session::Role::kSpectator;
+  std::string token;
+  std::string name;
+};
+
+struct TakeControl {
+  ControlAction action = ControlAction::kAcquire;
+  std::uint64_t epoch = 0;
+  std::uint64_t target_member = 0;
+};
+
+/// user_target: the marker p_u [m] and its velocity [m/s].
+struct UserTarget {
+  std::uint64_t epoch = 0;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+};
+
+/// final_goal [m].
+struct FinalGoal {
+  std::uint64_t epoch = 0;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+};
+
+struct Ping {
+  std::uint64_t nonce = 0;
+  double client_time_s = 0.0;
+};
+
+using ClientMessage = std::variant<Hello, TakeControl, UserTarget, FinalGoal, Ping>;
+
+/// Why a frame was refused: the code and a reason a person can read.
+struct ProtocolError {
+  ErrorCode code = ErrorCode::kBadFrame;
+  std::string reason;
+};
+
+/// A decoded client frame, or the error that refused it.
+struct DecodedFrame {
+  std::variant<ClientMessage, ProtocolError> value;
+  bool ok() const { return value.index() == 0; }
+  const ClientMessage& message() const { return std::get<0>(value); }
+  const ProtocolError& error() const { return std::get<1>(value); }
+};
+
+// What the server sends (encoded once, the bytes shared by every client).
+
+/// An encoded frame, shared between the send queues of every client.
+using Frame = std::shared_ptr<const std::vector<std::uint8_t>>;
+
+struct DroneState {
+  std::string id;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+  double yaw_rad = 0.0;
+  bool lost = false;
+};
+
+struct TeamState {
+  double time_s = 0.0;
+  Eigen::Vector3d barycenter = Eigen::Vector3d::Zero();
+  Eigen::Vector3d migration_point = Eigen::Vector3d::Zero();
+  Eigen::Vector3d user_force_n = Eigen::Vector3d::Zero();
+  std::vector<DroneState> drones;
+  std::vector<Eigen::Vector3d> commanded;
+};
+
+struct Welcome {
+  std::string session;
+  session::Role role = session::Role::kSpectator;
+  std::uint64_t member_id = 0;
+  double server_time_s = 0.0;
+};
+
+struct PlanPath {
+  std::uint64_t version = 0;
+  double time_s = 0.0;
+  std::vector<Eigen::Vector3d> points;
+  std::string status;
+};
+
+struct ControlStatus {
+  session::LeaseStatus lease;
+  std::string holder_name;
+};
+
+struct Pong {
+  std::uint64_t nonce = 0;
+  double client_time_s = 0.0;
+  double server_time_s = 0.0;
+};
+
+}  // namespace flockxr::protocol

@@ -34,3 +34,8 @@ doctest_discover_tests(flockxr_session_tests TEST_PREFIX "session: ")
 add_executable(flockxr_protocol_tests protocol/codec_test.cpp)
 target_link_libraries(flockxr_protocol_tests PRIVATE flockxr::protocol flockxr_wire_generated flockxr_doctest_main flockxr::options)
 doctest_discover_tests(flockxr_protocol_tests TEST_PREFIX "protocol: ")
+
+# Actor-level tests on CAF's test coordinator (CAF's own runner: one ctest entry).
+add_executable(flockxr_session_actor_tests session/session_actor_test.cpp)
+target_link_libraries(flockxr_session_actor_tests PRIVATE flockxr::session_actor flockxr_wire_generated flockxr::options)
+add_test(NAME "actors: session (lease, roles, refusals) on the test coordinator" COMMAND flockxr_session_actor_tests)

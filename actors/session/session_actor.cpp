@@ -1,0 +1,170 @@
+#include "session/session_actor.hpp"
+
+#include "protocol/codec.hpp"
+
+#include <chrono>
+#include <memory>
+
+namespace flockxr::actors {
+namespace {
+
+struct Member {
+  caf::actor handle;
+  session::Role role;
+  std::string name;
+};
+
+struct SessionState {
+  SessionConfig config;
+  caf::actor team;
+  session::ControlLease lease;
+  std::map<session::MemberId, Member> members;
+  session::MemberId next_id = 1;
+  std::chrono::steady_clock::time_point start;
+
+  SessionState(SessionConfig c, caf::actor t) : config(std::move(c)), team(std::move(t)), lease(config.lease_stale_after_s) {}
+};
+
+double seconds_since(caf::event_based_actor* self, const SessionState& s) {
+  return std::chrono::duration<double>(self->clock().now() - s.start).count();
+}
+
+void send_error(caf::event_based_actor* self, const caf::actor& to, protocol::ErrorCode code, std::string reason) {
+  self->send(to, frame_atom::value, protocol::encode_error({code, std::move(reason)}));
+}
+
+void broadcast(caf::event_based_actor* self, const SessionState& s, const protocol::Frame& frame) {
+  for (const auto& [id, m] : s.members) self->send(m.handle, frame_atom::value, frame);
+}
+
+void broadcast_status(caf::event_based_actor* self, const SessionState& s) {
+  const auto status = s.lease.status();
+  std::string holder_name;
+  if (status.holder)
+    if (const auto it = s.members.find(*status.holder); it != s.members.end()) holder_name = it->second.name;
+  broadcast(self, s, protocol::encode_control_status({status, holder_name}));
+}
+
+/// Tells the team to hold when nobody controls it any more.
+void hold_if_free(caf::event_based_actor* self, const SessionState& s) {
+  if (!s.lease.held()) self->send(s.team, marker_atom::value, std::optional<team::Marker>{});
+}
+
+protocol::ErrorCode code_of(session::LeaseError e) {
+  switch (e) {
+    case session::LeaseError::kStaleEpoch: return protocol::ErrorCode::kStaleEpoch;
+    case session::LeaseError::kSpectator:
+    case session::LeaseError::kNotAdmin: return protocol::ErrorCode::kUnauthorized;
+    default: return protocol::ErrorCode::kNotHolder;
+  }
+}
+
+std::chrono::milliseconds period(const SessionConfig& c) {
+  return std::chrono::milliseconds(static_cast<long>(c.status_period_s * 1000.0));
+}
+
+}  // namespace
+
+caf::behavior session_actor(caf::event_based_actor* self, SessionConfig config, caf::actor team) {
+  auto state = std::make_shared<SessionState>(std::move(config), std::move(team));
+  state->start = self->clock().now();
+  if (state->config.status_period_s > 0.0)
+    self->delayed_send(self, period(state->config), tick_atom::value);
+
+  return {
+      [=](join_atom, const caf::actor& member, const protocol::Hello& hello) -> session::MemberId {
+        auto& s = *state;
+        if (hello.protocol_version != protocol::kProtocolVersion) {
+          send_error(self, member, protocol::ErrorCode::kVersionMismatch,
+                     "protocol version " + std::to_string(hello.protocol_version) + " is not the server's " +
+                         std::to_string(protocol::kProtocolVersion));
+          return 0;
+        }
+        if (hello.session != s.config.name) {
+          send_error(self, member, protocol::ErrorCode::kUnauthorized, "no session named '" + hello.session + "'");
+          return 0;
+        }
+        const auto token = s.config.tokens.find(hello.role);
+        if (token != s.config.tokens.end() && !token->second.empty() && token->second != hello.token) {
+          send_error(self, member, protocol::ErrorCode::kUnauthorized,
+                     std::string("wrong or missing token for the ") + session::to_string(hello.role) + " role");
+          return 0;
+        }
+        const session::MemberId id = s.next_id++;
+        s.members[id] = Member{member, hello.role, hello.name.empty() ? "member " + std::to_string(id) : hello.name};
+        self->send(member, frame_atom::value,
+                   protocol::encode_welcome({s.config.name, hello.role, id, seconds_since(self, s)}));
+        broadcast_status(self, s);
+        return id;
+      },
+      [=](leave_atom, session::MemberId id) {
+        auto& s = *state;
+        const bool freed = s.lease.disconnect(id);
+        s.members.erase(id);
+        if (freed) {
+          hold_if_free(self, s);
+          broadcast_status(self, s);
+        }
+      },
+      [=](control_atom, session::MemberId id, const protocol::TakeControl& m) {
+        auto& s = *state;
+        const auto member = s.members.find(id);
+        if (member == s.members.end()) return;
+        const double now = seconds_since(self, s);
+        const session::Role role = member->second.role;
+        const auto before = s.lease.status();
+        session::LeaseResult r;
+        switch (m.action) {
+          case protocol::ControlAction::kAcquire: r = s.lease.acquire(id, role, now); break;
+          case protocol::ControlAction::kKeepAlive: r = s.lease.keep_alive(id, m.epoch, now); break;
+          case protocol::ControlAction::kRelease: r = s.lease.release(id, m.epoch, now); break;
+          case protocol::ControlAction::kRequestTakeover: r = s.lease.request_takeover(id, role, now); break;
+          case protocol::ControlAction::kGrantTakeover: r = s.lease.grant_takeover(id, m.epoch, m.target_member, now); break;
+          case protocol::ControlAction::kDenyTakeover: r = s.lease.deny_takeover(id, m.epoch); break;
+          case protocol::ControlAction::kForceTake: r = s.lease.force_take(id, role, now); break;
+        }
+        if (!r.ok()) send_error(self, member->second.handle, code_of(r.error), session::to_string(r.error));
+        const auto after = s.lease.status();
+        if (after.holder != before.holder || after.epoch != before.epoch ||
+            after.takeover_requester != before.takeover_requester) {
+          hold_if_free(self, s);
+          broadcast_status(self, s);
+        }
+      },
+      [=](target_atom, session::MemberId id, const protocol::UserTarget& m) {
+        auto& s = *state;
+        const auto member = s.members.find(id);
+        if (member == s.members.end()) return;
+        const auto check = s.lease.check_command(id, m.epoch, seconds_since(self, s));
+        if (!check.ok()) {
+          send_error(self, member->second.handle, code_of(check.error),
+                     std::string("user_target refused: ") + session::to_string(check.error));
+          return;
+        }
+        self->send(s.team, marker_atom::value, std::optional<team::Marker>{team::Marker{m.position, m.velocity}});
+      },
+      [=](goal_atom, session::MemberId id, const protocol::FinalGoal& m) {
+        auto& s = *state;
+        const auto member = s.members.find(id);
+        if (member == s.members.end()) return;
+        const auto check = s.lease.check_command(id, m.epoch, seconds_since(self, s));
+        if (!check.ok()) {
+          send_error(self, member->second.handle, code_of(check.error),
+                     std::string("final_goal refused: ") + session::to_string(check.error));
+          return;
+        }
+        self->send(s.team, final_atom::value, m.position);
+        broadcast(self, s, protocol::encode_final_goal(m));
+      },
+      [=](frame_atom, const protocol::Frame& frame) { broadcast(self, *state, frame); },
+      [=](tick_atom) {
+        auto& s = *state;
+        if (s.lease.expire(seconds_since(self, s))) hold_if_free(self, s);
+        broadcast_status(self, s);
+        if (s.config.status_period_s > 0.0)
+          self->delayed_send(self, period(s.config), tick_atom::value);
+      },
+  };
+}
+
+}  // namespace flockxr::actors

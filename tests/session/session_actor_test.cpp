@@ -1,0 +1,182 @@
+// Actor-level tests of the session on CAF's deterministic test coordinator.
+#define CAF_SUITE session_actor
+#include "session/session_actor.hpp"
+
+#include <caf/test/unit_test_impl.hpp>
+#define FAIL(msg) CAF_FAIL(msg)
+#include <caf/test/dsl.hpp>
+
+#include "flockxr_generated.h"
+
+#include <memory>
+#include <vector>
+
+using namespace flockxr;
+using namespace flockxr::actors;
+namespace fb = flockxr::wire;
+
+namespace {
+
+/// What a member (or the team) received.
+struct Inbox {
+  std::vector<protocol::Frame> frames;
+  std::vector<std::optional<team::Marker>> markers;
+  std::vector<Eigen::Vector3d> goals;
+
+  std::vector<const fb::Envelope*> of(fb::Message type) const {
+    std::vector<const fb::Envelope*> out;
+    for (const auto& f : frames)
+      if (fb::GetEnvelope(f->data())->message_type() == type) out.push_back(fb::GetEnvelope(f->data()));
+    return out;
+  }
+};
+
+caf::behavior recorder(caf::event_based_actor*, std::shared_ptr<Inbox> inbox) {
+  return {
+      [=](frame_atom, const protocol::Frame& f) { inbox->frames.push_back(f); },
+      [=](marker_atom, const std::optional<team::Marker>& m) { inbox->markers.push_back(m); },
+      [=](final_atom, const Eigen::Vector3d& g) { inbox->goals.push_back(g); },
+  };
+}
+
+struct fixture : test_coordinator_fixture<> {
+  std::shared_ptr<Inbox> team_inbox = std::make_shared<Inbox>();
+  caf::actor team = sys.spawn(recorder, team_inbox);
+  caf::actor session;
+
+  fixture() {
+    SessionConfig config;
+    config.name = "lab";
+    config.tokens[session::Role::kOperator] = "op-secret";
+    config.tokens[session::Role::kAdmin] = "admin-secret";
+    config.status_period_s = 0.0;  // ticks are sent by the test
+    session = sys.spawn(session_actor, config, team);
+    run();
+  }
+
+  struct Joined {
+    caf::actor handle;
+    std::shared_ptr<Inbox> inbox;
+    session::MemberId id = 0;
+  };
+
+  Joined join(session::Role role, const std::string& token, const std::string& name = "") {
+    Joined m;
+    m.inbox = std::make_shared<Inbox>();
+    m.handle = sys.spawn(recorder, m.inbox);
+    protocol::Hello hello;
+    hello.session = "lab";
+    hello.role = role;
+    hello.token = token;
+    hello.name = name;
+    self->send(session, join_atom::value, m.handle, hello);
+    run();
+    self->receive([&](session::MemberId id) { m.id = id; },
+                  caf::after(std::chrono::seconds(0)) >> [] { CAF_FAIL("the session did not answer the join"); });
+    return m;
+  }
+
+  void control(const Joined& m, protocol::ControlAction action, std::uint64_t epoch = 0, std::uint64_t target = 0) {
+    self->send(session, control_atom::value, m.id, protocol::TakeControl{action, epoch, target});
+    run();
+  }
+
+  static std::uint64_t epoch_seen(const Joined& m) {
+    const auto statuses = m.inbox->of(fb::Message::ControlStatus);
+    return statuses.empty() ? 0 : statuses.back()->message_as_ControlStatus()->epoch();
+  }
+};
+
+}  // namespace
+
+CAF_TEST_FIXTURE_SCOPE(session_tests, fixture)
+
+CAF_TEST(members join with their role token and are refused with a reason otherwise) {
+  const auto op = join(session::Role::kOperator, "op-secret", "ada");
+  CAF_CHECK_NOT_EQUAL(op.id, 0u);
+  CAF_CHECK_EQUAL(op.inbox->of(fb::Message::Welcome).size(), 1u);
+  const auto spectator = join(session::Role::kSpectator, "");
+  CAF_CHECK_NOT_EQUAL(spectator.id, 0u);
+  const auto intruder = join(session::Role::kOperator, "guess");
+  CAF_CHECK_EQUAL(intruder.id, 0u);
+  const auto errors = intruder.inbox->of(fb::Message::Error);
+  CAF_REQUIRE_EQUAL(errors.size(), 1u);
+  CAF_CHECK_EQUAL(errors[0]->message_as_Error()->code(), fb::ErrorCode::Unauthorized);
+  CAF_CHECK(errors[0]->message_as_Error()->reason()->str().find("token") != std::string::npos);
+}
+
+CAF_TEST(only the holder moves the team and an old epoch is refused) {
+  const auto a = join(session::Role::kOperator, "op-secret", "ada");
+  const auto b = join(session::Role::kOperator, "op-secret", "bob");
+  control(a, protocol::ControlAction::kAcquire);
+  const auto epoch = epoch_seen(a);
+  CAF_CHECK_EQUAL(epoch, epoch_seen(b));  // everyone sees the change
+  self->send(session, target_atom::value, a.id, protocol::UserTarget{epoch, Eigen::Vector3d(1, 2, 1), Eigen::Vector3d::Zero()});
+  run();
+  CAF_REQUIRE_EQUAL(team_inbox->markers.size(), 1u);
+  CAF_CHECK(team_inbox->markers[0].has_value());
+
+  self->send(session, target_atom::value, b.id, protocol::UserTarget{epoch, Eigen::Vector3d(9, 9, 1), Eigen::Vector3d::Zero()});
+  self->send(session, target_atom::value, a.id, protocol::UserTarget{epoch - 1, Eigen::Vector3d(9, 9, 1), Eigen::Vector3d::Zero()});
+  run();
+  CAF_CHECK_EQUAL(team_inbox->markers.size(), 1u);  // nothing bad reached the team
+  CAF_CHECK_EQUAL(b.inbox->of(fb::Message::Error).back()->message_as_Error()->code(), fb::ErrorCode::NotHolder);
+  CAF_CHECK_EQUAL(a.inbox->of(fb::Message::Error).back()->message_as_Error()->code(), fb::ErrorCode::StaleEpoch);
+}
+
+CAF_TEST(spectators cannot take control) {
+  const auto s = join(session::Role::kSpectator, "");
+  control(s, protocol::ControlAction::kAcquire);
+  const auto errors = s.inbox->of(fb::Message::Error);
+  CAF_REQUIRE_EQUAL(errors.size(), 1u);
+  CAF_CHECK_EQUAL(errors[0]->message_as_Error()->code(), fb::ErrorCode::Unauthorized);
+  CAF_CHECK(team_inbox->markers.empty());
+}
+
+CAF_TEST(a takeover is requested and shown to the holder who grants it) {
+  const auto a = join(session::Role::kOperator, "op-secret", "ada");
+  const auto b = join(session::Role::kOperator, "op-secret", "bob");
+  control(a, protocol::ControlAction::kAcquire);
+  control(b, protocol::ControlAction::kRequestTakeover);
+  const auto* status = a.inbox->of(fb::Message::ControlStatus).back()->message_as_ControlStatus();
+  CAF_CHECK(status->has_request());
+  CAF_CHECK_EQUAL(status->takeover_requester(), b.id);
+  control(a, protocol::ControlAction::kGrantTakeover, epoch_seen(a), b.id);
+  status = b.inbox->of(fb::Message::ControlStatus).back()->message_as_ControlStatus();
+  CAF_CHECK_EQUAL(status->holder(), b.id);
+  CAF_CHECK_EQUAL(status->holder_name()->str(), "bob");
+}
+
+CAF_TEST(the holder leaving frees control and the team holds) {
+  const auto a = join(session::Role::kOperator, "op-secret", "ada");
+  const auto watcher = join(session::Role::kSpectator, "");
+  control(a, protocol::ControlAction::kAcquire);
+  self->send(session, leave_atom::value, a.id);
+  run();
+  CAF_REQUIRE(!team_inbox->markers.empty());
+  CAF_CHECK(!team_inbox->markers.back().has_value());  // hold
+  CAF_CHECK(!watcher.inbox->of(fb::Message::ControlStatus).back()->message_as_ControlStatus()->has_holder());
+}
+
+CAF_TEST(a lease without keep-alives expires at the next tick) {
+  const auto a = join(session::Role::kOperator, "op-secret", "ada");
+  control(a, protocol::ControlAction::kAcquire);
+  advance_time(std::chrono::seconds(3));
+  self->send(session, tick_atom::value);
+  run();
+  CAF_CHECK(!a.inbox->of(fb::Message::ControlStatus).back()->message_as_ControlStatus()->has_holder());
+  CAF_REQUIRE(!team_inbox->markers.empty());
+  CAF_CHECK(!team_inbox->markers.back().has_value());
+}
+
+CAF_TEST(a final goal from the holder reaches the team and every member) {
+  const auto a = join(session::Role::kOperator, "op-secret", "ada");
+  const auto watcher = join(session::Role::kSpectator, "");
+  control(a, protocol::ControlAction::kAcquire);
+  self->send(session, goal_atom::value, a.id, protocol::FinalGoal{epoch_seen(a), Eigen::Vector3d(5.5, -0.1, 1)});
+  run();
+  CAF_REQUIRE_EQUAL(team_inbox->goals.size(), 1u);
+  CAF_CHECK_EQUAL(watcher.inbox->of(fb::Message::FinalGoal).size(), 1u);
+}
+
+CAF_TEST_FIXTURE_SCOPE_END()

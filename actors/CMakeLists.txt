@@ -4,3 +4,16 @@ add_subdirectory(admittance)
 add_subdirectory(team)
 add_subdirectory(sim)
 add_subdirectory(session)
+
+# The actors (CAF): thin wrappers that move messages and time around the cores.
+flockxr_find_caf()
+add_library(flockxr_actors
+  session/session_actor.cpp
+  map/map_actor.cpp
+  planner/planner_actor.cpp
+  drone/sim_drone_actor.cpp
+  team/team_actor.cpp)
+add_library(flockxr::actors ALIAS flockxr_actors)
+target_include_directories(flockxr_actors PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(flockxr_actors PUBLIC flockxr::session flockxr::protocol flockxr::team flockxr::map
+  flockxr::planner flockxr::sim flockxr::scenario caf::core PRIVATE flockxr::options)

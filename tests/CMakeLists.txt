@@ -37,5 +37,12 @@ doctest_discover_tests(flockxr_protocol_tests TEST_PREFIX "protocol: ")
 
 # Actor-level tests on CAF's test coordinator (CAF's own runner: one ctest entry).
 add_executable(flockxr_session_actor_tests session/session_actor_test.cpp)
-target_link_libraries(flockxr_session_actor_tests PRIVATE flockxr::session_actor flockxr_wire_generated flockxr::options)
+target_link_libraries(flockxr_session_actor_tests PRIVATE flockxr::actors flockxr_wire_generated flockxr::options)
 add_test(NAME "actors: session (lease, roles, refusals) on the test coordinator" COMMAND flockxr_session_actor_tests)
+
+# The actor pipeline under the real scheduler (about 5-12 s).
+add_executable(flockxr_embedded_session_tests session/embedded_session_test.cpp)
+target_compile_definitions(flockxr_embedded_session_tests PRIVATE FLOCKXR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(flockxr_embedded_session_tests PRIVATE flockxr_embedded flockxr_wire_generated flockxr::options)
+add_test(NAME "actors: an operator drags the embedded team (real scheduler)" COMMAND flockxr_embedded_session_tests)
+set_tests_properties("actors: an operator drags the embedded team (real scheduler)" PROPERTIES TIMEOUT 60)

@@ -65,7 +65,7 @@ std::chrono::milliseconds period(const SessionConfig& c) {
 
 }  // namespace
 
-caf::behavior session_actor(caf::event_based_actor* self, SessionConfig config, caf::actor team) {
+caf::behavior session_actor(caf::event_based_actor* self, SessionConfig config, caf::actor team, caf::actor map) {
   auto state = std::make_shared<SessionState>(std::move(config), std::move(team));
   state->start = self->clock().now();
   if (state->config.status_period_s > 0.0)
@@ -94,6 +94,9 @@ caf::behavior session_actor(caf::event_based_actor* self, SessionConfig config, 
         s.members[id] = Member{member, hello.role, hello.name.empty() ? "member " + std::to_string(id) : hello.name};
         self->send(member, frame_atom::value,
                    protocol::encode_welcome({s.config.name, hello.role, id, seconds_since(self, s)}));
+        if (map)
+          self->request(map, caf::infinite, snapshot_atom::value)
+              .then([=](const protocol::Frame& snapshot) { self->send(member, frame_atom::value, snapshot); });
         broadcast_status(self, s);
         return id;
       },

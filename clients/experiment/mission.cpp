@@ -7,6 +7,7 @@
 #include "sim/core/drone_dynamics.hpp"
 #include "sim/core/scripted_operator.hpp"
 #include "team/core/control_loop.hpp"
+#include "team/core/replanning.hpp"
 
 #include <Eigen/Geometry>
 
@@ -47,31 +48,6 @@ void turn_toward_motion(sim::DroneState& d, double dt) {
   constexpr double kYawRate = M_PI / 3.0;  // 60 deg/s
   const double error = std::remainder(std::atan2(v.y(), v.x()) - d.yaw_rad, 2.0 * M_PI);
   d.yaw_rad += std::clamp(error, -kYawRate * dt, kYawRate * dt);
-}
-
-/// True when the pull changed enough since the last plan to replan early.
-bool pull_changed(const Eigen::Vector3d& now, const Eigen::Vector3d& planned, const sim::LoopConfig& loop) {
-  if ((now - planned).norm() > loop.replan_force_change_n) return true;
-  if (now.norm() < 1e-3 || planned.norm() < 1e-3) return false;
-  const double cos_angle = now.dot(planned) / (now.norm() * planned.norm());
-  return cos_angle < std::cos(loop.replan_force_angle_deg * M_PI / 180.0);
-}
-
-/// Where a replan starts: on the current plan at the reference p_r with the team's velocity,
-/// so that consecutive plans join where the team is along the path and the pull bends the
-/// plan only through J_usr (not by dragging the start sideways); from the barycentre itself
-/// when there is no plan or the team is far from it.
-planner::State replan_start(const admittance::PathReference& reference, const Eigen::Vector3d& p_bar,
-                            const Eigen::Vector3d& v_bar, double max_gap_m) {
-  planner::State start;
-  if (reference.has_path() && (reference.position() - p_bar).norm() <= max_gap_m) {
-    start.p = reference.position();
-    start.v = v_bar;
-    return start;
-  }
-  start.p = p_bar;
-  start.v = v_bar;
-  return start;
 }
 
 }  // namespace
@@ -132,9 +108,10 @@ RunLog run_mission(const sim::Scenario& sc, Condition condition, unsigned seed) 
     const auto plan_point = control.reference().point_ahead(person.current_lead_m());
     const Eigen::Vector3d& marker = person.update(dt, p_bar, plan_point);
     const Eigen::Vector3d pull = admittance::user_force(marker, person.velocity(), p_bar, v_bar, sc.control.user);
-    if (t + 1e-9 >= next_plan || pull_changed(pull, planned_force, sc.loop)) {
+    if (t + 1e-9 >= next_plan ||
+        team::pull_changed(pull, planned_force, sc.loop.replan_force_angle_deg, sc.loop.replan_force_change_n)) {
       planner::PlanRequest request;
-      request.start = replan_start(control.reference(), p_bar, v_bar, sc.loop.replan_from_team_m);
+      request.start = team::replan_start(control.reference(), p_bar, v_bar, sc.loop.replan_from_team_m);
       request.start.p.z() = std::clamp(request.start.p.z(), planner_config.z_min_m, planner_config.z_max_m);
       request.final_goal = sc.goal;
       request.user_force_n = pull;

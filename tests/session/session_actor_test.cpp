@@ -50,7 +50,7 @@ struct fixture : test_coordinator_fixture<> {
     config.tokens[session::Role::kOperator] = "op-secret";
     config.tokens[session::Role::kAdmin] = "admin-secret";
     config.status_period_s = 0.0;  // ticks are sent by the test
-    session = sys.spawn(session_actor, config, team);
+    session = sys.spawn(session_actor, config, team, caf::actor{});
     run();
   }
 

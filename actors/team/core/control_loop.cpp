@@ -2,6 +2,12 @@
 
 namespace flockxr::team {
 
+void VoxelList::occupied_within(const Eigen::Vector3d& center, double radius_m, std::vector<Eigen::Vector3d>& out) const {
+  const double r2 = radius_m * radius_m;
+  for (const auto& c : centers_)
+    if ((c - center).squaredNorm() <= r2) out.push_back(c);
+}
+
 ControlLoop::ControlLoop(const ControlLoopConfig& config)
     : config_(config), admittance_(config.admittance), team_(config.team) {}
 

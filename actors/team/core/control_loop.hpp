@@ -22,6 +22,17 @@ class VoxelSource {
   virtual void occupied_within(const Eigen::Vector3d& center, double radius_m, std::vector<Eigen::Vector3d>& out) const = 0;
 };
 
+/// A VoxelSource over a list of voxel centres (a local copy of the map near the team).
+class VoxelList final : public VoxelSource {
+ public:
+  explicit VoxelList(std::vector<Eigen::Vector3d> centers = {}) : centers_(std::move(centers)) {}
+  void occupied_within(const Eigen::Vector3d& center, double radius_m, std::vector<Eigen::Vector3d>& out) const override;
+  std::size_t size() const { return centers_.size(); }
+
+ private:
+  std::vector<Eigen::Vector3d> centers_;
+};
+
 /// The operator's marker p_u and its velocity (present only while someone holds control).
 struct Marker {
   Eigen::Vector3d p = Eigen::Vector3d::Zero();  ///< [m]

@@ -1,0 +1,64 @@
+#include "drone/sim_drone_actor.hpp"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <random>
+
+namespace flockxr::actors {
+namespace {
+
+struct DroneActorState {
+  explicit DroneActorState(SimDroneConfig c)
+      : config(std::move(c)), drone(config.start), sensor(config.sensor), rng(config.seed) {
+    command = {drone.p, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  }
+  SimDroneConfig config;
+  sim::DroneState drone;
+  sim::DroneCommand command;
+  sim::DepthSensor sensor;
+  std::mt19937 rng;
+  double clock_s = 0.0;
+  double next_cloud_s = 0.0;
+};
+
+void turn_toward_motion(sim::DroneState& d, double dt) {
+  const Eigen::Vector2d v = d.v.head<2>();
+  if (v.norm() < 0.1) return;
+  constexpr double kYawRate = M_PI / 3.0;
+  const double error = std::remainder(std::atan2(v.y(), v.x()) - d.yaw_rad, 2.0 * M_PI);
+  d.yaw_rad += std::clamp(error, -kYawRate * dt, kYawRate * dt);
+}
+
+}  // namespace
+
+caf::behavior sim_drone_actor(caf::event_based_actor* self, SimDroneConfig config, caf::actor team, caf::actor map) {
+  auto state = std::make_shared<DroneActorState>(std::move(config));
+  const auto period = std::chrono::microseconds(static_cast<long>(1e6 / state->config.rate_hz));
+  self->send(self, tick_atom::value);
+  return {
+      [=](command_atom, const sim::DroneCommand& command) { state->command = command; },
+      [=](tick_atom) {
+        auto& s = *state;
+        const double dt = 1.0 / s.config.rate_hz;
+        sim::step_drone(s.drone, s.command, s.config.dynamics, dt);
+        turn_toward_motion(s.drone, dt);
+        s.clock_s += dt;
+        self->send(team, odom_atom::value, s.config.index, s.drone);
+        if (s.config.world && s.clock_s >= s.next_cloud_s) {
+          Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+          T.translate(s.drone.p);
+          T.rotate(Eigen::AngleAxisd(s.drone.yaw_rad, Eigen::Vector3d::UnitZ()));
+          self->send(map, cloud_atom::value, Cloud{std::make_shared<const std::vector<Eigen::Vector3f>>(
+                                                  s.sensor.scan(*s.config.world, T, s.rng))},
+                     T);
+          s.next_cloud_s += 1.0 / s.config.sensor.rate_hz;
+        }
+        self->delayed_send(self, period, tick_atom::value);
+      },
+  };
+}
+
+}  // namespace flockxr::actors

@@ -1,0 +1,30 @@
+#pragma once
+
+#include "common/messages.hpp"
+#include "sim/core/depth_sensor.hpp"
+#include "sim/core/drone_dynamics.hpp"
+#include "sim/core/world.hpp"
+
+#include <memory>
+#include <string>
+
+namespace flockxr::actors {
+
+/// A drone simulated inside the server.
+struct SimDroneConfig {
+  std::size_t index = 0;
+  std::string id = "drone0";
+  sim::DroneState start;
+  sim::DroneDynamicsConfig dynamics;
+  sim::DepthSensorConfig sensor;
+  double rate_hz = 50.0;  ///< dynamics and odometry rate
+  std::shared_ptr<const sim::World> world;
+  unsigned seed = 1;
+};
+
+/// One simulated drone: integrates its dynamics toward the last command at `rate_hz`,
+/// sends (odom, index, state) to the team at that rate and its depth cloud to the map at the
+/// sensor's rate. A drone without commands hovers where it is.
+caf::behavior sim_drone_actor(caf::event_based_actor* self, SimDroneConfig config, caf::actor team, caf::actor map);
+
+}  // namespace flockxr::actors

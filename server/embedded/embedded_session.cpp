@@ -1,0 +1,58 @@
+#include "embedded/embedded_session.hpp"
+
+#include "drone/sim_drone_actor.hpp"
+#include "map/map_actor.hpp"
+#include "planner/planner_actor.hpp"
+#include "team/team_actor.hpp"
+
+#include <memory>
+
+namespace flockxr::server {
+
+std::vector<caf::actor> EmbeddedSession::all() const {
+  std::vector<caf::actor> out{session, team, map, planner};
+  out.insert(out.end(), drones.begin(), drones.end());
+  return out;
+}
+
+EmbeddedSession spawn_embedded_session(caf::actor_system& system, const sim::Scenario& sc,
+                                       actors::SessionConfig session_config) {
+  EmbeddedSession s;
+  s.map = system.spawn(actors::map_actor, actors::MapActorConfig{sc.map, 0.2});
+  s.planner = system.spawn(actors::planner_actor, sc.planner, s.map);
+
+  actors::TeamActorConfig team;
+  team.control = sc.control;
+  team.loop = sc.loop;
+  team.z_min_m = sc.planner.z_min_m;
+  team.z_max_m = sc.planner.z_max_m;
+  team.goal = sc.goal;
+  team.drones = sc.drones.size();
+  for (const auto& d : sc.drones) team.drone_ids.push_back(d.id);
+  s.team = system.spawn(actors::team_actor, team, s.planner, s.map);
+  s.session = system.spawn(actors::session_actor, std::move(session_config), s.team, s.map);
+  caf::anon_send(s.team, actors::subscribe_atom::value, s.session);
+  caf::anon_send(s.map, actors::subscribe_atom::value, s.session);
+
+  const auto world = std::make_shared<const sim::World>(sc.world);
+  for (std::size_t i = 0; i < sc.drones.size(); ++i) {
+    actors::SimDroneConfig d;
+    d.index = i;
+    d.id = sc.drones[i].id;
+    d.start.p = sc.drones[i].position;
+    d.start.yaw_rad = sc.drones[i].yaw_rad;
+    d.dynamics = sc.dynamics;
+    d.sensor = sc.sensor;
+    d.rate_hz = sc.loop.control_rate_hz;
+    d.world = world;
+    d.seed = static_cast<unsigned>(i + 1);
+    s.drones.push_back(system.spawn(actors::sim_drone_actor, d, s.team, s.map));
+  }
+  return s;
+}
+
+void stop(const EmbeddedSession& s) {
+  for (const auto& a : s.all()) caf::anon_send_exit(a, caf::exit_reason::user_shutdown);
+}
+
+}  // namespace flockxr::server

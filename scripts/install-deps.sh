@@ -8,7 +8,7 @@ packages=(
   libeigen3-dev liboctomap-dev libdynamicedt3d-dev
   libyaml-cpp-dev libcli11-dev
   libflatbuffers-dev flatbuffers-compiler
-  libcaf-dev
+  libcaf-dev libboost1.81-dev
   doctest-dev libbenchmark-dev
 )
 

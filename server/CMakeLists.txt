@@ -26,3 +26,15 @@ target_link_libraries(flockxr_wire_generated INTERFACE flatbuffers::flatbuffers)
 add_library(flockxr_embedded embedded/embedded_session.cpp)
 target_include_directories(flockxr_embedded PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(flockxr_embedded PUBLIC flockxr::actors PRIVATE flockxr::options)
+
+# HTTP + WebSocket with Boost.Beast (headers only; kept in one translation unit).
+find_package(Boost 1.81 REQUIRED)
+add_library(flockxr_net net/ws_server.cpp net/frame_queue.cpp)
+target_include_directories(flockxr_net PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(flockxr_net PUBLIC flockxr::actors PRIVATE Boost::headers flockxr::options)
+
+find_package(CLI11 REQUIRED)
+add_executable(flockxr-server main.cpp)
+target_compile_definitions(flockxr-server PRIVATE
+  FLOCKXR_DEFAULT_SCENARIO="${PROJECT_SOURCE_DIR}/deploy/scenarios/paper.yaml")
+target_link_libraries(flockxr-server PRIVATE flockxr_embedded flockxr_net CLI11::CLI11 flockxr::options)

@@ -46,3 +46,10 @@ target_compile_definitions(flockxr_embedded_session_tests PRIVATE FLOCKXR_SOURCE
 target_link_libraries(flockxr_embedded_session_tests PRIVATE flockxr_embedded flockxr_wire_generated flockxr::options)
 add_test(NAME "actors: an operator drags the embedded team (real scheduler)" COMMAND flockxr_embedded_session_tests)
 set_tests_properties("actors: an operator drags the embedded team (real scheduler)" PROPERTIES TIMEOUT 60)
+
+# Over real sockets on 127.0.0.1 (each test binds a free port).
+add_executable(flockxr_net_tests net/ws_integration_test.cpp)
+target_compile_definitions(flockxr_net_tests PRIVATE FLOCKXR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(flockxr_net_tests PRIVATE flockxr_embedded flockxr_net flockxr_ws_client flockxr_wire_generated
+  flockxr_doctest_main flockxr::options)
+doctest_discover_tests(flockxr_net_tests TEST_PREFIX "net: " PROPERTIES TIMEOUT 60)

@@ -133,6 +133,22 @@ DecodedFrame decode_client_frame(std::span<const std::uint8_t> bytes, const Deco
   return decode_message(*envelope, limits);
 }
 
+ServerMessage server_message_of(const Frame& frame) {
+  if (!frame || frame->size() < 8) return ServerMessage::kOther;
+  switch (fb::GetEnvelope(frame->data())->message_type()) {
+    case fb::Message::Welcome: return ServerMessage::kWelcome;
+    case fb::Message::TeamState: return ServerMessage::kTeamState;
+    case fb::Message::OccupancySnapshot: return ServerMessage::kSnapshot;
+    case fb::Message::OccupancyDelta: return ServerMessage::kDelta;
+    case fb::Message::FinalGoal: return ServerMessage::kFinalGoal;
+    case fb::Message::PlanPath: return ServerMessage::kPlan;
+    case fb::Message::ControlStatus: return ServerMessage::kControlStatus;
+    case fb::Message::Error: return ServerMessage::kError;
+    case fb::Message::Pong: return ServerMessage::kPong;
+    default: return ServerMessage::kOther;
+  }
+}
+
 Frame encode_welcome(const Welcome& m) {
   flatbuffers::FlatBufferBuilder b(128);
   const auto session = b.CreateString(m.session);

@@ -21,6 +21,10 @@ struct DecodeLimits {
 /// unknown enum values and over-long strings.
 DecodedFrame decode_client_frame(std::span<const std::uint8_t> bytes, const DecodeLimits& limits = {});
 
+/// Which server message a frame holds (for send priorities), from its envelope.
+enum class ServerMessage { kWelcome, kTeamState, kSnapshot, kDelta, kFinalGoal, kPlan, kControlStatus, kError, kPong, kOther };
+ServerMessage server_message_of(const Frame& frame);
+
 // Server -> client encoders: each returns one frame, ready to share.
 Frame encode_welcome(const Welcome& message);
 Frame encode_team_state(const TeamState& message);

@@ -1,0 +1,39 @@
+#pragma once
+
+#include "protocol/messages.hpp"
+
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace flockxr::client {
+
+/// A blocking WebSocket client of the FlockXR protocol (Boost.Beast), for the headless client
+/// and the integration tests. Not thread-safe: one thread uses it.
+class WsClient {
+ public:
+  WsClient();
+  ~WsClient();
+  WsClient(const WsClient&) = delete;
+  WsClient& operator=(const WsClient&) = delete;
+
+  /// Connects to ws://host:port/path; returns an empty string or why it failed.
+  std::string connect(const std::string& host, unsigned short port, const std::string& path = "/ws");
+  /// Sends one binary frame (raw bytes: tests send malformed ones too).
+  std::string send(const std::vector<std::uint8_t>& bytes);
+  std::string send(const protocol::ClientMessage& message);
+  /// The next frame within `timeout`; none on timeout or when the connection closed.
+  std::optional<std::vector<std::uint8_t>> receive(std::chrono::milliseconds timeout);
+  /// True once the server closed the connection.
+  bool closed() const;
+  void close();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace flockxr::client

@@ -1,0 +1,371 @@
+#include "net/ws_server.hpp"
+
+#include "common/messages.hpp"
+#include "net/frame_queue.hpp"
+#include "protocol/codec.hpp"
+
+#include <boost/asio.hpp>
+#include <boost/beast/core.hpp>
+#include <boost/beast/http.hpp>
+#include <boost/beast/websocket.hpp>
+
+#include <atomic>
+#include <chrono>
+#include <iostream>
+#include <mutex>
+#include <set>
+#include <thread>
+
+CAF_ALLOW_UNSAFE_MESSAGE_TYPE(flockxr::protocol::ClientMessage)
+
+namespace flockxr::server {
+namespace {
+
+namespace asio = boost::asio;
+namespace beast = boost::beast;
+namespace http = beast::http;
+namespace websocket = beast::websocket;
+using tcp = asio::ip::tcp;
+
+using inbound_atom = caf::atom_constant<caf::atom("inbound")>;  ///< (inbound, ClientMessage) from the socket
+using closed_atom = caf::atom_constant<caf::atom("closed")>;    ///< the socket closed
+
+class WsConnection;
+
+/// Shared by the io thread and the connection actors.
+struct Shared {
+  asio::io_context ioc;
+  NetConfig config;
+  caf::actor_system* system = nullptr;
+  caf::actor session;
+  std::mutex mutex;
+  std::set<std::shared_ptr<WsConnection>> connections;
+  std::atomic<bool> stopping{false};
+};
+
+FrameClass class_of(protocol::ServerMessage m) {
+  switch (m) {
+    case protocol::ServerMessage::kTeamState:
+    case protocol::ServerMessage::kPlan: return FrameClass::kState;
+    case protocol::ServerMessage::kSnapshot:
+    case protocol::ServerMessage::kDelta: return FrameClass::kMap;
+    default: return FrameClass::kControl;
+  }
+}
+
+/// One browser's WebSocket: reads client frames, validates them at the edge and hands them
+/// to its connection actor; writes the frames the actor sends, one write at a time.
+class WsConnection : public std::enable_shared_from_this<WsConnection> {
+ public:
+  WsConnection(tcp::socket socket, std::shared_ptr<Shared> shared)
+      : ws_(std::move(socket)), shared_(std::move(shared)), queue_(shared_->config.max_queue_bytes) {}
+
+  void start(http::request<http::string_body> request);
+  /// Queues a frame for this client (io thread only).
+  void send(const protocol::Frame& frame);
+  /// Says why and closes (io thread only).
+  void close_with(protocol::ErrorCode code, const std::string& reason);
+  void attach(caf::actor actor) { actor_ = std::move(actor); }
+  /// After the io thread stopped: lets the connection actor go (it would wait forever).
+  void abandon() {
+    if (!finished_ && actor_) caf::anon_send(actor_, closed_atom::value);
+    finished_ = true;
+  }
+
+ private:
+  void read();
+  void on_read(beast::error_code ec, std::size_t bytes);
+  void write_next();
+  void finish();
+  bool take_token();
+
+  websocket::stream<beast::tcp_stream> ws_;
+  std::shared_ptr<Shared> shared_;
+  beast::flat_buffer buffer_;
+  FrameQueue queue_;
+  bool writing_ = false;
+  bool closing_ = false;
+  bool finished_ = false;
+  caf::actor actor_;
+  std::size_t refusals_ = 0;
+  double tokens_ = 0.0;
+  std::chrono::steady_clock::time_point last_refill_ = std::chrono::steady_clock::now();
+  protocol::Frame current_;
+};
+
+/// The connection actor: one per socket. Joins the session on Hello and forwards the member's
+/// commands with its member id; everything the session sends goes back to the socket.
+caf::behavior connection_actor(caf::event_based_actor* self, std::weak_ptr<WsConnection> socket,
+                               std::shared_ptr<Shared> shared) {
+  auto member = std::make_shared<session::MemberId>(0);
+  auto to_socket = [socket, shared](protocol::Frame frame) {
+    asio::post(shared->ioc, [socket, frame = std::move(frame)] {
+      if (auto s = socket.lock()) s->send(frame);
+    });
+  };
+  auto refuse = [to_socket](protocol::ErrorCode code, std::string reason) {
+    to_socket(protocol::encode_error({code, std::move(reason)}));
+  };
+  return {
+      [=](actors::frame_atom, const protocol::Frame& frame) { to_socket(frame); },
+      [=](inbound_atom, const protocol::ClientMessage& message) {
+        std::visit(
+            [&](const auto& m) {
+              using T = std::decay_t<decltype(m)>;
+              if constexpr (std::is_same_v<T, protocol::Hello>) {
+                if (*member != 0) return refuse(protocol::ErrorCode::kInvalidValue, "already joined");
+                self->request(shared->session, std::chrono::seconds(5), actors::join_atom::value,
+                              caf::actor_cast<caf::actor>(self), m)
+                    .then([=](session::MemberId id) { *member = id; },
+                          [=](caf::error&) { refuse(protocol::ErrorCode::kInternal, "the session did not answer"); });
+              } else if constexpr (std::is_same_v<T, protocol::Ping>) {
+                const double now = std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+                to_socket(protocol::encode_pong({m.nonce, m.client_time_s, now}));
+              } else if (*member == 0) {
+                refuse(protocol::ErrorCode::kUnauthorized, "join the session with hello first");
+              } else if constexpr (std::is_same_v<T, protocol::TakeControl>) {
+                self->send(shared->session, actors::control_atom::value, *member, m);
+              } else if constexpr (std::is_same_v<T, protocol::UserTarget>) {
+                self->send(shared->session, actors::target_atom::value, *member, m);
+              } else {
+                self->send(shared->session, actors::goal_atom::value, *member, m);
+              }
+            },
+            message);
+      },
+      [=](closed_atom) {
+        if (*member != 0) self->send(shared->session, actors::leave_atom::value, *member);
+        self->quit();
+      },
+  };
+}
+
+void WsConnection::start(http::request<http::string_body> request) {
+  ws_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
+  // Frames a little over the limit get a clean refusal; far larger ones end the connection.
+  ws_.read_message_max(4 * shared_->config.max_frame_bytes);
+  ws_.binary(true);
+  tokens_ = shared_->config.rate_burst;
+  ws_.async_accept(request, [self = shared_from_this()](beast::error_code ec) {
+    if (ec) return self->finish();
+    self->read();
+  });
+}
+
+bool WsConnection::take_token() {
+  const auto now = std::chrono::steady_clock::now();
+  tokens_ = std::min(shared_->config.rate_burst,
+                     tokens_ + shared_->config.rate_limit_per_s * std::chrono::duration<double>(now - last_refill_).count());
+  last_refill_ = now;
+  if (tokens_ < 1.0) return false;
+  tokens_ -= 1.0;
+  return true;
+}
+
+void WsConnection::read() {
+  ws_.async_read(buffer_, [self = shared_from_this()](beast::error_code ec, std::size_t n) { self->on_read(ec, n); });
+}
+
+void WsConnection::on_read(beast::error_code ec, std::size_t) {
+  if (ec) return finish();  // closed by the peer, a timeout, or a frame far over the limit
+  const auto data = buffer_.cdata();
+  const std::span<const std::uint8_t> bytes(static_cast<const std::uint8_t*>(data.data()), data.size());
+  std::optional<protocol::ProtocolError> refusal;
+  if (!ws_.got_binary()) {
+    refusal = protocol::ProtocolError{protocol::ErrorCode::kBadFrame, "text frames are not part of the protocol"};
+  } else if (!take_token()) {
+    refusal = protocol::ProtocolError{protocol::ErrorCode::kRateLimited, "more than the allowed frames per second"};
+  } else {
+    auto decoded = protocol::decode_client_frame(bytes, {shared_->config.max_frame_bytes});
+    if (decoded.ok())
+      caf::anon_send(actor_, inbound_atom::value, decoded.message());
+    else
+      refusal = decoded.error();
+  }
+  buffer_.consume(buffer_.size());
+  if (refusal) {
+    send(protocol::encode_error(*refusal));
+    if (++refusals_ > shared_->config.abuse_limit) return close_with(refusal->code, "too many refused frames: " + refusal->reason);
+  }
+  read();
+}
+
+void WsConnection::send(const protocol::Frame& frame) {
+  if (closing_ || finished_) return;
+  if (!queue_.push(class_of(protocol::server_message_of(frame)), static_cast<int>(protocol::server_message_of(frame)), frame))
+    return close_with(protocol::ErrorCode::kSlowClient, "the client does not keep up with its frames");
+  if (!writing_) write_next();
+}
+
+void WsConnection::write_next() {
+  auto next = queue_.pop();
+  if (!next) {
+    writing_ = false;
+    if (closing_) {
+      ws_.async_close(websocket::close_code::normal, [self = shared_from_this()](beast::error_code) { self->finish(); });
+    }
+    return;
+  }
+  writing_ = true;
+  current_ = std::move(*next);
+  ws_.async_write(asio::buffer(*current_), [self = shared_from_this()](beast::error_code ec, std::size_t) {
+    if (ec) return self->finish();
+    self->write_next();
+  });
+}
+
+void WsConnection::close_with(protocol::ErrorCode code, const std::string& reason) {
+  if (closing_ || finished_) return;
+  queue_ = FrameQueue(shared_->config.max_queue_bytes);
+  queue_.push(FrameClass::kControl, 0, protocol::encode_error({code, reason}));
+  closing_ = true;
+  if (!writing_) write_next();
+}
+
+void WsConnection::finish() {
+  if (finished_) return;
+  finished_ = true;
+  if (actor_) caf::anon_send(actor_, closed_atom::value);
+  beast::error_code ignored;
+  beast::get_lowest_layer(ws_).socket().close(ignored);
+  std::lock_guard<std::mutex> lock(shared_->mutex);
+  shared_->connections.erase(shared_from_this());
+}
+
+/// One plain HTTP exchange: /healthz, the status page, or the upgrade to /ws.
+class HttpSession : public std::enable_shared_from_this<HttpSession> {
+ public:
+  HttpSession(tcp::socket socket, std::shared_ptr<Shared> shared) : stream_(std::move(socket)), shared_(std::move(shared)) {}
+
+  void start() {
+    parser_.emplace();
+    parser_->body_limit(16 * 1024);
+    stream_.expires_after(std::chrono::seconds(10));
+    http::async_read(stream_, buffer_, *parser_, [self = shared_from_this()](beast::error_code ec, std::size_t) {
+      if (!ec) self->handle(parser_release(*self));
+    });
+  }
+
+ private:
+  static http::request<http::string_body> parser_release(HttpSession& s) { return s.parser_->release(); }
+
+  void handle(http::request<http::string_body> req) {
+    if (websocket::is_upgrade(req)) {
+      if (req.target() != "/ws") return respond(http::status::not_found, "text/plain", "WebSocket is at /ws\n", req);
+      auto conn = std::make_shared<WsConnection>(stream_.release_socket(), shared_);
+      conn->attach(shared_->system->spawn(connection_actor, std::weak_ptr<WsConnection>(conn), shared_));
+      {
+        std::lock_guard<std::mutex> lock(shared_->mutex);
+        shared_->connections.insert(conn);
+      }
+      conn->start(std::move(req));
+      return;
+    }
+    if (req.method() != http::verb::get) return respond(http::status::method_not_allowed, "text/plain", "GET only\n", req);
+    if (req.target() == "/healthz") return respond(http::status::ok, "text/plain", "ok\n", req);
+    if (req.target() == "/" || req.target() == "/index.html")
+      return respond(http::status::ok, "text/html",
+                     "<!doctype html><title>FlockXR</title><h1>FlockXR server</h1>"
+                     "<p>The session runs; connect a client to <code>/ws</code> (binary flatbuffers, see "
+                     "docs/PROTOCOL.md). The WebXR client comes with the next issue.</p>\n",
+                     req);
+    respond(http::status::not_found, "text/plain", "not found\n", req);
+  }
+
+  void respond(http::status status, const char* type, std::string body, const http::request<http::string_body>& req) {
+    auto res = std::make_shared<http::response<http::string_body>>(status, req.version());
+    res->set(http::field::server, "flockxr-server");
+    res->set(http::field::content_type, type);
+    res->keep_alive(false);
+    res->body() = std::move(body);
+    res->prepare_payload();
+    http::async_write(stream_, *res, [self = shared_from_this(), res](beast::error_code, std::size_t) {
+      beast::error_code ignored;
+      self->stream_.socket().shutdown(tcp::socket::shutdown_send, ignored);
+    });
+  }
+
+  beast::tcp_stream stream_;
+  std::shared_ptr<Shared> shared_;
+  beast::flat_buffer buffer_;
+  std::optional<http::request_parser<http::string_body>> parser_;
+};
+
+}  // namespace
+
+struct WsServer::Impl {
+  std::shared_ptr<Shared> shared = std::make_shared<Shared>();
+  std::unique_ptr<tcp::acceptor> acceptor;
+  std::thread io_thread;
+  bool stopped = false;
+
+  void accept() {
+    acceptor->async_accept([this](beast::error_code ec, tcp::socket socket) {
+      if (ec || shared->stopping) return;
+      std::make_shared<HttpSession>(std::move(socket), shared)->start();
+      accept();
+    });
+  }
+};
+
+WsServer::WsServer(caf::actor_system& system, caf::actor session, NetConfig config) : impl_(std::make_unique<Impl>()) {
+  impl_->shared->config = std::move(config);
+  impl_->shared->system = &system;
+  impl_->shared->session = std::move(session);
+}
+
+WsServer::~WsServer() { stop("the server is shutting down"); }
+
+std::variant<unsigned short, std::string> WsServer::start() {
+  auto& shared = *impl_->shared;
+  beast::error_code ec;
+  const auto address = asio::ip::make_address(shared.config.address, ec);
+  if (ec) return "invalid address '" + shared.config.address + "': " + ec.message();
+  impl_->acceptor = std::make_unique<tcp::acceptor>(shared.ioc);
+  const tcp::endpoint endpoint(address, shared.config.port);
+  impl_->acceptor->open(endpoint.protocol(), ec);
+  if (!ec) impl_->acceptor->set_option(asio::socket_base::reuse_address(true), ec);
+  if (!ec) impl_->acceptor->bind(endpoint, ec);
+  if (!ec) impl_->acceptor->listen(asio::socket_base::max_listen_connections, ec);
+  if (ec) return "cannot listen on " + shared.config.address + ":" + std::to_string(shared.config.port) + ": " + ec.message();
+  const unsigned short port = impl_->acceptor->local_endpoint().port();
+  impl_->accept();
+  impl_->io_thread = std::thread([s = impl_->shared] { s->ioc.run(); });
+  return port;
+}
+
+void WsServer::stop(const std::string& reason) {
+  if (impl_->stopped) return;
+  impl_->stopped = true;
+  auto shared = impl_->shared;
+  shared->stopping = true;
+  if (impl_->io_thread.joinable()) {
+    asio::post(shared->ioc, [this, shared, reason] {
+      beast::error_code ignored;
+      if (impl_->acceptor) impl_->acceptor->close(ignored);
+      std::set<std::shared_ptr<WsConnection>> open;
+      {
+        std::lock_guard<std::mutex> lock(shared->mutex);
+        open = shared->connections;
+      }
+      for (const auto& c : open) c->close_with(protocol::ErrorCode::kServerShutdown, reason);
+    });
+    // Give the close frames a moment, then stop the loop whatever the clients do.
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    shared->ioc.stop();
+    impl_->io_thread.join();
+  }
+  std::set<std::shared_ptr<WsConnection>> open;
+  {
+    std::lock_guard<std::mutex> lock(shared->mutex);
+    open.swap(shared->connections);
+  }
+  for (const auto& c : open) c->abandon();
+}
+
+std::size_t WsServer::connections() const {
+  std::lock_guard<std::mutex> lock(impl_->shared->mutex);
+  return impl_->shared->connections.size();
+}
+
+}  // namespace flockxr::server

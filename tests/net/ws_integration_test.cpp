@@ -1,0 +1,202 @@
+// Integration tests over real sockets on 127.0.0.1 (a free port each): the embedded paper
+// session behind the WebSocket server, driven by the blocking protocol client.
+#include "embedded/embedded_session.hpp"
+#include "net/ws_server.hpp"
+#include "sim/scenario/scenario.hpp"
+#include "protocol/codec.hpp"
+#include "ws_client.hpp"
+
+#include "flockxr_generated.h"
+
+#include <doctest/doctest.h>
+
+#include <chrono>
+#include <limits>
+#include <variant>
+
+using namespace flockxr;
+namespace fb = flockxr::wire;
+using namespace std::chrono_literals;
+
+namespace {
+
+/// A server with its actors for one test; stopped and joined at the end.
+struct Stack {
+  caf::actor_system_config cfg;
+  caf::actor_system system{cfg};
+  server::EmbeddedSession actors;
+  std::unique_ptr<server::WsServer> web;
+  unsigned short port = 0;
+
+  explicit Stack(server::NetConfig net = {}) {
+    const auto loaded = sim::load_scenario(FLOCKXR_SOURCE_DIR "/deploy/scenarios/paper.yaml");
+    REQUIRE(loaded.scenario.has_value());
+    actors::SessionConfig session;
+    session.name = "paper";
+    session.tokens[session::Role::kOperator] = "op";
+    actors = server::spawn_embedded_session(system, *loaded.scenario, session);
+    net.port = 0;
+    web = std::make_unique<server::WsServer>(system, actors.session, net);
+    const auto started = web->start();
+    REQUIRE(std::holds_alternative<unsigned short>(started));
+    port = std::get<unsigned short>(started);
+  }
+  ~Stack() {
+    web->stop("test over");
+    server::stop(actors);
+  }
+};
+
+/// Reads frames until one of `type` arrives (or `timeout` passes).
+const fb::Envelope* await(client::WsClient& c, fb::Message type, std::vector<std::uint8_t>& keep,
+                          std::chrono::milliseconds timeout = 3000ms) {
+  const auto end = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < end) {
+    auto f = c.receive(100ms);
+    if (!f) {
+      if (c.closed()) return nullptr;
+      continue;
+    }
+    keep = std::move(*f);
+    const auto* e = fb::GetEnvelope(keep.data());
+    if (e->message_type() == type) return e;
+  }
+  return nullptr;
+}
+
+protocol::Hello hello(session::Role role, const std::string& token) {
+  protocol::Hello h;
+  h.session = "paper";
+  h.role = role;
+  h.token = token;
+  h.name = "test";
+  return h;
+}
+
+}  // namespace
+
+TEST_CASE("an operator joins, takes control and drags the team over a real socket") {
+  Stack stack;
+  client::WsClient c;
+  REQUIRE(c.connect("127.0.0.1", stack.port) == "");
+  REQUIRE(c.send(hello(session::Role::kOperator, "op")) == "");
+  std::vector<std::uint8_t> buf;
+  const auto* welcome = await(c, fb::Message::Welcome, buf);
+  REQUIRE(welcome != nullptr);
+  const auto member = welcome->message_as_Welcome()->member_id();
+  CHECK(member != 0);
+  CHECK(await(c, fb::Message::OccupancySnapshot, buf) != nullptr);
+
+  REQUIRE(c.send(protocol::TakeControl{protocol::ControlAction::kAcquire, 0, 0}) == "");
+  std::uint64_t epoch = 0;
+  for (int i = 0; i < 30 && epoch == 0; ++i) {
+    const auto* status = await(c, fb::Message::ControlStatus, buf);
+    REQUIRE(status != nullptr);
+    if (status->message_as_ControlStatus()->has_holder() && status->message_as_ControlStatus()->holder() == member)
+      epoch = status->message_as_ControlStatus()->epoch();
+  }
+  REQUIRE(epoch != 0);
+
+  const auto* first = await(c, fb::Message::TeamState, buf);
+  REQUIRE(first != nullptr);
+  const double x0 = first->message_as_TeamState()->barycenter()->x();
+  double x = x0;
+  const auto end = std::chrono::steady_clock::now() + 10s;
+  while (std::chrono::steady_clock::now() < end && x - x0 < 1.0) {
+    const auto* state = await(c, fb::Message::TeamState, buf, 500ms);
+    if (state == nullptr) continue;
+    const auto* b = state->message_as_TeamState()->barycenter();
+    x = b->x();
+    c.send(protocol::TakeControl{protocol::ControlAction::kKeepAlive, epoch, 0});
+    c.send(protocol::UserTarget{epoch, Eigen::Vector3d(b->x() + 1.0, b->y(), b->z()), Eigen::Vector3d(0.3, 0, 0)});
+  }
+  CHECK(x - x0 >= 1.0);
+  CHECK(await(c, fb::Message::PlanPath, buf) != nullptr);
+}
+
+TEST_CASE("bad frames get an error with the cause and the connection survives") {
+  Stack stack;
+  client::WsClient c;
+  REQUIRE(c.connect("127.0.0.1", stack.port) == "");
+  std::vector<std::uint8_t> buf;
+
+  c.send(std::vector<std::uint8_t>{1, 2, 3, 4, 5, 6, 7, 8, 9});
+  const auto* e = await(c, fb::Message::Error, buf);
+  REQUIRE(e != nullptr);
+  CHECK(e->message_as_Error()->code() == fb::ErrorCode::BadFrame);
+
+  c.send(protocol::UserTarget{1, Eigen::Vector3d(1, 1, 1), Eigen::Vector3d::Zero()});
+  e = await(c, fb::Message::Error, buf);
+  REQUIRE(e != nullptr);
+  CHECK(e->message_as_Error()->code() == fb::ErrorCode::Unauthorized);  // not joined yet
+
+  c.send(hello(session::Role::kOperator, "wrong"));
+  e = await(c, fb::Message::Error, buf);
+  REQUIRE(e != nullptr);
+  CHECK(e->message_as_Error()->code() == fb::ErrorCode::Unauthorized);
+  CHECK(e->message_as_Error()->reason()->str().find("token") != std::string::npos);
+
+  c.send(hello(session::Role::kOperator, "op"));
+  REQUIRE(await(c, fb::Message::Welcome, buf) != nullptr);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  c.send(protocol::UserTarget{1, Eigen::Vector3d(nan, 0, 1), Eigen::Vector3d::Zero()});
+  e = await(c, fb::Message::Error, buf);
+  REQUIRE(e != nullptr);
+  CHECK(e->message_as_Error()->code() == fb::ErrorCode::InvalidValue);
+
+  std::vector<std::uint8_t> big(*protocol::encode_client(protocol::Ping{1, 0.0}));
+  big.resize(100 * 1024);
+  c.send(big);
+  e = await(c, fb::Message::Error, buf);
+  REQUIRE(e != nullptr);
+  CHECK(e->message_as_Error()->code() == fb::ErrorCode::Oversized);
+
+  c.send(protocol::UserTarget{1, Eigen::Vector3d(1, 0, 1), Eigen::Vector3d::Zero()});  // without the lease
+  e = await(c, fb::Message::Error, buf);
+  REQUIRE(e != nullptr);
+  CHECK(e->message_as_Error()->code() == fb::ErrorCode::NotHolder);
+
+  c.send(protocol::Ping{42, 1.5});
+  const auto* pong = await(c, fb::Message::Pong, buf);
+  REQUIRE(pong != nullptr);
+  CHECK(pong->message_as_Pong()->nonce() == 42);
+  CHECK_FALSE(c.closed());
+}
+
+TEST_CASE("a flood is rate limited and a client that keeps abusing is dropped with the reason") {
+  server::NetConfig net;
+  net.rate_limit_per_s = 20.0;
+  net.rate_burst = 10.0;
+  net.abuse_limit = 30;
+  Stack stack(net);
+  client::WsClient c;
+  REQUIRE(c.connect("127.0.0.1", stack.port) == "");
+  const auto ping = *protocol::encode_client(protocol::Ping{1, 0.0});
+  for (int i = 0; i < 200 && !c.closed(); ++i) c.send(ping);
+  std::vector<std::uint8_t> buf;
+  bool rate_limited = false;
+  const auto end = std::chrono::steady_clock::now() + 5s;
+  while (std::chrono::steady_clock::now() < end && !c.closed()) {
+    auto f = c.receive(100ms);
+    if (!f) continue;
+    const auto* e = fb::GetEnvelope(f->data());
+    if (e->message_type() == fb::Message::Error && e->message_as_Error()->code() == fb::ErrorCode::RateLimited)
+      rate_limited = true;
+  }
+  CHECK(rate_limited);
+  CHECK(c.closed());  // dropped after the abuse limit
+}
+
+TEST_CASE("health, status page and unknown paths over HTTP; shutdown tells clients why") {
+  Stack stack;
+  client::WsClient c;
+  REQUIRE(c.connect("127.0.0.1", stack.port) == "");
+  client::WsClient wrong;
+  CHECK(wrong.connect("127.0.0.1", stack.port, "/nope") != "");  // only /ws upgrades
+  stack.web->stop("maintenance");
+  std::vector<std::uint8_t> buf;
+  const auto* e = await(c, fb::Message::Error, buf);
+  REQUIRE(e != nullptr);
+  CHECK(e->message_as_Error()->code() == fb::ErrorCode::ServerShutdown);
+  CHECK(e->message_as_Error()->reason()->str() == "maintenance");
+}

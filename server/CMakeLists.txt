@@ -33,8 +33,14 @@ add_library(flockxr_net net/ws_server.cpp net/frame_queue.cpp)
 target_include_directories(flockxr_net PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(flockxr_net PUBLIC flockxr::actors PRIVATE Boost::headers flockxr::options)
 
+# The server's configuration file (YAML).
+find_package(yaml-cpp REQUIRED)
+add_library(flockxr_server_config config/server_config.cpp)
+target_include_directories(flockxr_server_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(flockxr_server_config PUBLIC flockxr_net flockxr::scenario PRIVATE yaml-cpp flockxr::options)
+
 find_package(CLI11 REQUIRED)
 add_executable(flockxr-server main.cpp)
 target_compile_definitions(flockxr-server PRIVATE
   FLOCKXR_DEFAULT_SCENARIO="${PROJECT_SOURCE_DIR}/deploy/scenarios/paper.yaml")
-target_link_libraries(flockxr-server PRIVATE flockxr_embedded flockxr_net CLI11::CLI11 flockxr::options)
+target_link_libraries(flockxr-server PRIVATE flockxr_embedded flockxr_net flockxr_server_config CLI11::CLI11 flockxr::options)

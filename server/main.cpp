@@ -1,5 +1,6 @@
 // flockxr-server: one session of the paper's scenario with its drones simulated in-process,
 // served over HTTP + WebSocket.
+#include "config/server_config.hpp"
 #include "embedded/embedded_session.hpp"
 #include "net/ws_server.hpp"
 #include "sim/scenario/scenario.hpp"
@@ -25,46 +26,52 @@ void on_signal(int) { g_stop = true; }
 
 int main(int argc, char** argv) {
   using namespace flockxr;
-  CLI::App app{"FlockXR server: shared control of a simulated drone team over WebSocket."};
-  std::string scenario_path = FLOCKXR_DEFAULT_SCENARIO, session_name = "paper";
-  std::string operator_token, admin_token, spectator_token;
-  server::NetConfig net;
+  CLI::App app{"FlockXR server: shared control of simulated drone teams over WebSocket."};
+  std::string config_path, scenario_path = FLOCKXR_DEFAULT_SCENARIO, address;
+  int port = -1;
   double run_for_s = 0.0;
-  app.add_option("--scenario", scenario_path, "Scenario file (YAML)")->capture_default_str();
-  app.add_option("--session", session_name, "Name of the session clients join")->capture_default_str();
-  app.add_option("--address", net.address, "Address to listen on")->capture_default_str();
-  app.add_option("--port", net.port, "Port (0: any free port)")->capture_default_str();
-  app.add_option("--operator-token", operator_token, "Token operators must present (empty: none)");
-  app.add_option("--admin-token", admin_token, "Token admins must present (empty: none)");
-  app.add_option("--spectator-token", spectator_token, "Token spectators must present (empty: none)");
-  app.add_option("--run-for", run_for_s, "Stop after this many seconds (0: until SIGINT/SIGTERM)");
+  app.add_option("--config", config_path, "Server configuration (YAML, see deploy/server.yaml)");
+  app.add_option("--scenario", scenario_path, "Scenario of the default session 'paper' (without --config)")
+      ->capture_default_str();
+  app.add_option("--address", address, "Address to listen on (overrides the configuration)");
+  app.add_option("--port", port, "Port, 0 for any free one (overrides the configuration)")->check(CLI::Range(0, 65535));
+  app.add_option("--run-for", run_for_s, "Stop after this many seconds (0: until SIGINT or SIGTERM)");
   CLI11_PARSE(app, argc, argv);
 
-  const auto loaded = sim::load_scenario(scenario_path);
-  if (!loaded.scenario) {
+  auto loaded = config_path.empty() ? server::default_server_config(scenario_path) : server::load_server_config(config_path);
+  if (!loaded.config) {
     std::cerr << "flockxr-server: " << loaded.error << "\n";
     return 2;
   }
+  server::ServerConfig& config = *loaded.config;
+  if (!address.empty()) config.net.address = address;
+  if (port >= 0) config.net.port = static_cast<unsigned short>(port);
+
   caf::actor_system_config cfg;
   caf::actor_system system{cfg};
-  actors::SessionConfig session;
-  session.name = session_name;
-  session.tokens[session::Role::kOperator] = operator_token;
-  session.tokens[session::Role::kAdmin] = admin_token;
-  session.tokens[session::Role::kSpectator] = spectator_token;
-  const auto actors = server::spawn_embedded_session(system, *loaded.scenario, session);
+  std::vector<server::EmbeddedSession> sessions;
+  std::map<std::string, caf::actor> by_name;
+  for (const auto& entry : config.sessions) {
+    sessions.push_back(server::spawn_embedded_session(system, entry.scenario, entry.session));
+    by_name[entry.session.name] = sessions.back().session;
+  }
+  auto stop_all = [&] {
+    for (const auto& s : sessions) server::stop(s);
+  };
 
-  server::WsServer web(system, actors.session, net);
+  server::WsServer web(system, by_name, config.net);
   const auto started = web.start();
   if (const auto* why = std::get_if<std::string>(&started)) {
     std::cerr << "flockxr-server: " << *why << "\n";
-    server::stop(actors);
+    stop_all();
     return 1;
   }
-  const unsigned short port = std::get<unsigned short>(started);
-  std::cout << "flockxr-server: session '" << session_name << "' (" << loaded.scenario->drones.size()
-            << " simulated drones) on http://" << net.address << ":" << port << "/  WebSocket ws://" << net.address
-            << ":" << port << "/ws" << std::endl;
+  const unsigned short bound = std::get<unsigned short>(started);
+  for (const auto& entry : config.sessions)
+    std::cout << "flockxr-server: session '" << entry.session.name << "' with " << entry.scenario.drones.size()
+              << " simulated drones (" << entry.scenario_path << ")\n";
+  std::cout << "flockxr-server: open http://" << config.net.address << ":" << bound << "/  (WebSocket ws://"
+            << config.net.address << ":" << bound << "/ws, health /healthz)" << std::endl;
 
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
@@ -73,7 +80,7 @@ int main(int argc, char** argv) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
 
   std::cout << "flockxr-server: shutting down" << std::endl;
-  web.stop("the server is shutting down");  // clients are told why; the team stops with its actors
-  server::stop(actors);
+  web.stop("the server is shutting down");  // every client is told why
+  stop_all();                               // the drones stop where they are
   return 0;
 }

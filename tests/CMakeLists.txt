@@ -53,3 +53,8 @@ target_compile_definitions(flockxr_net_tests PRIVATE FLOCKXR_SOURCE_DIR="${PROJE
 target_link_libraries(flockxr_net_tests PRIVATE flockxr_embedded flockxr_net flockxr_ws_client flockxr_wire_generated
   flockxr_doctest_main flockxr::options)
 doctest_discover_tests(flockxr_net_tests TEST_PREFIX "net: " PROPERTIES TIMEOUT 60)
+
+add_executable(flockxr_server_config_tests server/server_config_test.cpp)
+target_compile_definitions(flockxr_server_config_tests PRIVATE FLOCKXR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(flockxr_server_config_tests PRIVATE flockxr_server_config flockxr_doctest_main flockxr::options)
+doctest_discover_tests(flockxr_server_config_tests TEST_PREFIX "server: ")

@@ -50,6 +50,14 @@ void hold_if_free(caf::event_based_actor* self, const SessionState& s) {
   if (!s.lease.held()) self->send(s.team, marker_atom::value, std::optional<team::Marker>{});
 }
 
+/// Empty when `p` lies inside the session's geofence, otherwise the reason.
+std::string outside_fence(const SessionConfig& c, const Eigen::Vector3d& p, const char* what) {
+  if (!c.geofence) return {};
+  const auto& [lo, hi] = *c.geofence;
+  if ((p.array() >= lo.array()).all() && (p.array() <= hi.array()).all()) return {};
+  return std::string(what) + " is outside the session's geofence";
+}
+
 protocol::ErrorCode code_of(session::LeaseError e) {
   switch (e) {
     case session::LeaseError::kStaleEpoch: return protocol::ErrorCode::kStaleEpoch;
@@ -144,6 +152,8 @@ caf::behavior session_actor(caf::event_based_actor* self, SessionConfig config, 
                      std::string("user_target refused: ") + session::to_string(check.error));
           return;
         }
+        if (const auto why = outside_fence(s.config, m.position, "user_target"); !why.empty())
+          return send_error(self, member->second.handle, protocol::ErrorCode::kOutOfGeofence, why);
         self->send(s.team, marker_atom::value, std::optional<team::Marker>{team::Marker{m.position, m.velocity}});
       },
       [=](goal_atom, session::MemberId id, const protocol::FinalGoal& m) {
@@ -156,6 +166,8 @@ caf::behavior session_actor(caf::event_based_actor* self, SessionConfig config, 
                      std::string("final_goal refused: ") + session::to_string(check.error));
           return;
         }
+        if (const auto why = outside_fence(s.config, m.position, "final_goal"); !why.empty())
+          return send_error(self, member->second.handle, protocol::ErrorCode::kOutOfGeofence, why);
         self->send(s.team, final_atom::value, m.position);
         broadcast(self, s, protocol::encode_final_goal(m));
       },

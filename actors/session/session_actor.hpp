@@ -17,6 +17,8 @@ struct SessionConfig {
   double lease_stale_after_s = 2.0;
   /// Period of the control status broadcast and lease expiry [s]; 0: only on (tick).
   double status_period_s = 1.0;
+  /// Markers and goals outside this box [m] are refused (OutOfGeofence); none: no fence.
+  std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>> geofence;
 };
 
 /// The session actor: members with roles, the control lease, and the gate between the

@@ -37,7 +37,7 @@ struct Shared {
   asio::io_context ioc;
   NetConfig config;
   caf::actor_system* system = nullptr;
-  caf::actor session;
+  std::map<std::string, caf::actor> sessions;
   std::mutex mutex;
   std::set<std::shared_ptr<WsConnection>> connections;
   std::atomic<bool> stopping{false};
@@ -98,6 +98,7 @@ class WsConnection : public std::enable_shared_from_this<WsConnection> {
 caf::behavior connection_actor(caf::event_based_actor* self, std::weak_ptr<WsConnection> socket,
                                std::shared_ptr<Shared> shared) {
   auto member = std::make_shared<session::MemberId>(0);
+  auto joined = std::make_shared<caf::actor>();
   auto to_socket = [socket, shared](protocol::Frame frame) {
     asio::post(shared->ioc, [socket, frame = std::move(frame)] {
       if (auto s = socket.lock()) s->send(frame);
@@ -114,27 +115,34 @@ caf::behavior connection_actor(caf::event_based_actor* self, std::weak_ptr<WsCon
               using T = std::decay_t<decltype(m)>;
               if constexpr (std::is_same_v<T, protocol::Hello>) {
                 if (*member != 0) return refuse(protocol::ErrorCode::kInvalidValue, "already joined");
-                self->request(shared->session, std::chrono::seconds(5), actors::join_atom::value,
-                              caf::actor_cast<caf::actor>(self), m)
-                    .then([=](session::MemberId id) { *member = id; },
-                          [=](caf::error&) { refuse(protocol::ErrorCode::kInternal, "the session did not answer"); });
+                const auto found = shared->sessions.find(m.session);
+                if (found == shared->sessions.end())
+                  return refuse(protocol::ErrorCode::kUnauthorized, "no session named '" + m.session + "'");
+                const caf::actor target = found->second;
+                self->request(target, std::chrono::seconds(5), actors::join_atom::value, caf::actor_cast<caf::actor>(self), m)
+                    .then(
+                        [=](session::MemberId id) {
+                          *member = id;
+                          if (id != 0) *joined = target;
+                        },
+                        [=](caf::error&) { refuse(protocol::ErrorCode::kInternal, "the session did not answer"); });
               } else if constexpr (std::is_same_v<T, protocol::Ping>) {
                 const double now = std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
                 to_socket(protocol::encode_pong({m.nonce, m.client_time_s, now}));
               } else if (*member == 0) {
                 refuse(protocol::ErrorCode::kUnauthorized, "join the session with hello first");
               } else if constexpr (std::is_same_v<T, protocol::TakeControl>) {
-                self->send(shared->session, actors::control_atom::value, *member, m);
+                self->send(*joined, actors::control_atom::value, *member, m);
               } else if constexpr (std::is_same_v<T, protocol::UserTarget>) {
-                self->send(shared->session, actors::target_atom::value, *member, m);
+                self->send(*joined, actors::target_atom::value, *member, m);
               } else {
-                self->send(shared->session, actors::goal_atom::value, *member, m);
+                self->send(*joined, actors::goal_atom::value, *member, m);
               }
             },
             message);
       },
       [=](closed_atom) {
-        if (*member != 0) self->send(shared->session, actors::leave_atom::value, *member);
+        if (*member != 0 && *joined) self->send(*joined, actors::leave_atom::value, *member);
         self->quit();
       },
   };
@@ -308,10 +316,11 @@ struct WsServer::Impl {
   }
 };
 
-WsServer::WsServer(caf::actor_system& system, caf::actor session, NetConfig config) : impl_(std::make_unique<Impl>()) {
+WsServer::WsServer(caf::actor_system& system, std::map<std::string, caf::actor> sessions, NetConfig config)
+    : impl_(std::make_unique<Impl>()) {
   impl_->shared->config = std::move(config);
   impl_->shared->system = &system;
-  impl_->shared->session = std::move(session);
+  impl_->shared->sessions = std::move(sessions);
 }
 
 WsServer::~WsServer() { stop("the server is shutting down"); }

@@ -3,6 +3,7 @@
 #include <caf/all.hpp>
 
 #include <cstddef>
+#include <map>
 #include <memory>
 #include <string>
 #include <variant>
@@ -27,7 +28,8 @@ struct NetConfig {
 /// send queue stalls past max_queue_bytes, is closed with the reason.
 class WsServer {
  public:
-  WsServer(caf::actor_system& system, caf::actor session, NetConfig config);
+  /// `sessions`: the session actors by name; a client names one in its Hello.
+  WsServer(caf::actor_system& system, std::map<std::string, caf::actor> sessions, NetConfig config);
   ~WsServer();
   WsServer(const WsServer&) = delete;
   WsServer& operator=(const WsServer&) = delete;

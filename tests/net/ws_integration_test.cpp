@@ -36,7 +36,7 @@ struct Stack {
     session.tokens[session::Role::kOperator] = "op";
     actors = server::spawn_embedded_session(system, *loaded.scenario, session);
     net.port = 0;
-    web = std::make_unique<server::WsServer>(system, actors.session, net);
+    web = std::make_unique<server::WsServer>(system, std::map<std::string, caf::actor>{{"paper", actors.session}}, net);
     const auto started = web->start();
     REQUIRE(std::holds_alternative<unsigned short>(started));
     port = std::get<unsigned short>(started);
@@ -129,6 +129,13 @@ TEST_CASE("bad frames get an error with the cause and the connection survives") 
   e = await(c, fb::Message::Error, buf);
   REQUIRE(e != nullptr);
   CHECK(e->message_as_Error()->code() == fb::ErrorCode::Unauthorized);  // not joined yet
+
+  protocol::Hello elsewhere = hello(session::Role::kOperator, "op");
+  elsewhere.session = "mars";
+  c.send(elsewhere);
+  e = await(c, fb::Message::Error, buf);
+  REQUIRE(e != nullptr);
+  CHECK(e->message_as_Error()->reason()->str() == "no session named 'mars'");
 
   c.send(hello(session::Role::kOperator, "wrong"));
   e = await(c, fb::Message::Error, buf);

@@ -50,6 +50,7 @@ struct fixture : test_coordinator_fixture<> {
     config.tokens[session::Role::kOperator] = "op-secret";
     config.tokens[session::Role::kAdmin] = "admin-secret";
     config.status_period_s = 0.0;  // ticks are sent by the test
+    config.geofence = std::make_pair(Eigen::Vector3d(-5, -5, 0), Eigen::Vector3d(10, 5, 3));
     session = sys.spawn(session_actor, config, team, caf::actor{});
     run();
   }
@@ -177,6 +178,21 @@ CAF_TEST(a final goal from the holder reaches the team and every member) {
   run();
   CAF_REQUIRE_EQUAL(team_inbox->goals.size(), 1u);
   CAF_CHECK_EQUAL(watcher.inbox->of(fb::Message::FinalGoal).size(), 1u);
+}
+
+CAF_TEST(markers and goals outside the geofence are refused) {
+  const auto a = join(session::Role::kOperator, "op-secret", "ada");
+  control(a, protocol::ControlAction::kAcquire);
+  self->send(session, target_atom::value, a.id,
+             protocol::UserTarget{epoch_seen(a), Eigen::Vector3d(50, 0, 1), Eigen::Vector3d::Zero()});
+  self->send(session, goal_atom::value, a.id, protocol::FinalGoal{epoch_seen(a), Eigen::Vector3d(0, 0, 9)});
+  run();
+  CAF_CHECK(team_inbox->markers.empty() || !team_inbox->markers.back().has_value());
+  CAF_CHECK(team_inbox->goals.empty());
+  const auto errors = a.inbox->of(fb::Message::Error);
+  CAF_REQUIRE_EQUAL(errors.size(), 2u);
+  CAF_CHECK_EQUAL(errors[0]->message_as_Error()->code(), fb::ErrorCode::OutOfGeofence);
+  CAF_CHECK_EQUAL(errors[1]->message_as_Error()->reason()->str(), "final_goal is outside the session's geofence");
 }
 
 CAF_TEST_FIXTURE_SCOPE_END()

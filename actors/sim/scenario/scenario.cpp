@@ -1,6 +1,7 @@
 #include "sim/scenario/scenario.hpp"
 
 #include "map/core/occupancy_map.hpp"
+#include "sim/scenario/yaml_section.hpp"
 #include "team/core/team_config.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -14,121 +15,9 @@
 namespace flockxr::sim {
 namespace {
 
-/// Thrown inside the parser only; turned into ScenarioResult::error at the edge.
-struct ScenarioError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-/// A mapping node that knows its path for messages and refuses keys nobody read.
-class Section {
- public:
-  Section(const YAML::Node& node, std::string path) : node_(node), path_(std::move(path)) {
-    if (node_ && !node_.IsNull() && !node_.IsMap()) fail("", "expected a mapping");
-  }
-  ~Section() = default;
-
-
-  void read(const std::string& key, double& out) {
-    if (const auto n = get(key)) {
-      try {
-        out = n.as<double>();
-      } catch (const YAML::Exception&) {
-        fail(key, "expected a number");
-      }
-      if (!std::isfinite(out)) fail(key, "must be finite");
-    }
-  }
-  void read(const std::string& key, int& out) {
-    if (const auto n = get(key)) {
-      try {
-        out = n.as<int>();
-      } catch (const YAML::Exception&) {
-        fail(key, "expected an integer");
-      }
-    }
-  }
-  void read(const std::string& key, std::size_t& out) {
-    int v = static_cast<int>(out);
-    read(key, v);
-    if (v < 0) fail(key, "must be >= 0");
-    out = static_cast<std::size_t>(v);
-  }
-  void read(const std::string& key, bool& out) {
-    if (const auto n = get(key)) {
-      try {
-        out = n.as<bool>();
-      } catch (const YAML::Exception&) {
-        fail(key, "expected true or false");
-      }
-    }
-  }
-  void read(const std::string& key, std::string& out) {
-    if (const auto n = get(key)) {
-      try {
-        out = n.as<std::string>();
-      } catch (const YAML::Exception&) {
-        fail(key, "expected a string");
-      }
-    }
-  }
-  void read(const std::string& key, Eigen::Vector3d& out) { out = vector_at(get(key), key, 3, out); }
-  void read(const std::string& key, Eigen::Vector2d& out) {
-    const Eigen::Vector3d v = vector_at(get(key), key, 2, Eigen::Vector3d(out.x(), out.y(), 0.0));
-    out = v.head<2>();
-  }
-  /// A required key.
-  YAML::Node require(const std::string& key) {
-    const auto n = get(key);
-    if (!n) fail(key, "is required");
-    return n;
-  }
-  /// The value at `key`, or an undefined node (false in a condition) when it is absent.
-  YAML::Node get(const std::string& key) {
-    read_.insert(key);
-    if (!node_ || !node_.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
-    const YAML::Node& map = node_;  // const lookup: never inserts the key
-    return map[key];
-  }
-  /// Every key present was read.
-  void finish() const {
-    if (!node_ || !node_.IsMap()) return;
-    for (const auto& kv : node_) {
-      const std::string k = kv.first.as<std::string>();
-      if (!read_.count(k)) fail(k, "is not a known key");
-    }
-  }
-  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-    std::ostringstream s;
-    s << (path_.empty() ? key : (key.empty() ? path_ : path_ + "." + key)) << ": " << what;
-    if (node_ && node_.Mark().line >= 0) s << " (line " << node_.Mark().line + 1 << ")";
-    throw ScenarioError(s.str());
-  }
-  std::string child(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
-
- private:
-  Eigen::Vector3d vector_at(const YAML::Node& n, const std::string& key, int size, Eigen::Vector3d fallback) const {
-    if (!n) return fallback;
-    if (!n.IsSequence() || static_cast<int>(n.size()) != size) fail(key, "expected a list of " + std::to_string(size) + " numbers");
-    Eigen::Vector3d v = Eigen::Vector3d::Zero();
-    for (int i = 0; i < size; ++i) {
-      try {
-        v[i] = n[static_cast<std::size_t>(i)].as<double>();
-      } catch (const YAML::Exception&) {
-        fail(key, "expected numbers");
-      }
-      if (!std::isfinite(v[i])) fail(key, "must be finite");
-    }
-    return v;
-  }
-
-  YAML::Node node_;
-  std::string path_;
-  std::set<std::string> read_;
-};
-
-void require_positive(Section& s, const std::string& key, double v) {
-  if (!(v > 0.0)) s.fail(key, "must be > 0");
-}
+using config::ConfigError;
+using config::require_positive;
+using config::Section;
 
 void read_world(Section s, World& world) {
   bool floor = true;
@@ -384,7 +273,7 @@ Scenario parse_root(const YAML::Node& root_node) {
   sc.control.repulsion.voxel_size_m = sc.map.resolution_m;
   sc.control.agent_repulsion.voxel_size_m = sc.map.resolution_m;
   for (const auto& d : sc.drones)
-    if (sc.world.inside_obstacle(d.position)) throw ScenarioError("drones: '" + d.id + "' starts inside an obstacle");
+    if (sc.world.inside_obstacle(d.position)) throw ConfigError("drones: '" + d.id + "' starts inside an obstacle");
   return sc;
 }
 
@@ -394,7 +283,7 @@ ScenarioResult parse_scenario(const std::string& text, const std::string& origin
   ScenarioResult result;
   try {
     result.scenario = parse_root(YAML::Load(text));
-  } catch (const ScenarioError& e) {
+  } catch (const ConfigError& e) {
     result.error = origin + ": " + e.what();
   } catch (const YAML::Exception& e) {
     result.error = origin + ": " + e.what();

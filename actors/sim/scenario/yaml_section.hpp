@@ -1,0 +1,135 @@
+#pragma once
+
+// A YAML mapping reader that knows its path for error messages and refuses keys nobody read
+// (yaml-cpp). Shared by the scenario and the server configuration.
+
+#include <Eigen/Core>
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <cstddef>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace flockxr::config {
+
+/// Thrown inside the parsers only; turned into an error string at their edge.
+struct ConfigError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// A mapping node that knows its path for messages and refuses keys nobody read.
+class Section {
+ public:
+  Section(const YAML::Node& node, std::string path) : node_(node), path_(std::move(path)) {
+    if (node_ && !node_.IsNull() && !node_.IsMap()) fail("", "expected a mapping");
+  }
+  ~Section() = default;
+
+
+  void read(const std::string& key, double& out) {
+    if (const auto n = get(key)) {
+      try {
+        out = n.as<double>();
+      } catch (const YAML::Exception&) {
+        fail(key, "expected a number");
+      }
+      if (!std::isfinite(out)) fail(key, "must be finite");
+    }
+  }
+  void read(const std::string& key, int& out) {
+    if (const auto n = get(key)) {
+      try {
+        out = n.as<int>();
+      } catch (const YAML::Exception&) {
+        fail(key, "expected an integer");
+      }
+    }
+  }
+  void read(const std::string& key, std::size_t& out) {
+    int v = static_cast<int>(out);
+    read(key, v);
+    if (v < 0) fail(key, "must be >= 0");
+    out = static_cast<std::size_t>(v);
+  }
+  void read(const std::string& key, bool& out) {
+    if (const auto n = get(key)) {
+      try {
+        out = n.as<bool>();
+      } catch (const YAML::Exception&) {
+        fail(key, "expected true or false");
+      }
+    }
+  }
+  void read(const std::string& key, std::string& out) {
+    if (const auto n = get(key)) {
+      try {
+        out = n.as<std::string>();
+      } catch (const YAML::Exception&) {
+        fail(key, "expected a string");
+      }
+    }
+  }
+  void read(const std::string& key, Eigen::Vector3d& out) { out = vector_at(get(key), key, 3, out); }
+  void read(const std::string& key, Eigen::Vector2d& out) {
+    const Eigen::Vector3d v = vector_at(get(key), key, 2, Eigen::Vector3d(out.x(), out.y(), 0.0));
+    out = v.head<2>();
+  }
+  /// A required key.
+  YAML::Node require(const std::string& key) {
+    const auto n = get(key);
+    if (!n) fail(key, "is required");
+    return n;
+  }
+  /// The value at `key`, or an undefined node (false in a condition) when it is absent.
+  YAML::Node get(const std::string& key) {
+    read_.insert(key);
+    if (!node_ || !node_.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+    const YAML::Node& map = node_;  // const lookup: never inserts the key
+    return map[key];
+  }
+  /// Every key present was read.
+  void finish() const {
+    if (!node_ || !node_.IsMap()) return;
+    for (const auto& kv : node_) {
+      const std::string k = kv.first.as<std::string>();
+      if (!read_.count(k)) fail(k, "is not a known key");
+    }
+  }
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
+    std::ostringstream s;
+    s << (path_.empty() ? key : (key.empty() ? path_ : path_ + "." + key)) << ": " << what;
+    if (node_ && node_.Mark().line >= 0) s << " (line " << node_.Mark().line + 1 << ")";
+    throw ConfigError(s.str());
+  }
+  std::string child(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+
+ private:
+  Eigen::Vector3d vector_at(const YAML::Node& n, const std::string& key, int size, Eigen::Vector3d fallback) const {
+    if (!n) return fallback;
+    if (!n.IsSequence() || static_cast<int>(n.size()) != size) fail(key, "expected a list of " + std::to_string(size) + " numbers");
+    Eigen::Vector3d v = Eigen::Vector3d::Zero();
+    for (int i = 0; i < size; ++i) {
+      try {
+        v[i] = n[static_cast<std::size_t>(i)].as<double>();
+      } catch (const YAML::Exception&) {
+        fail(key, "expected numbers");
+      }
+      if (!std::isfinite(v[i])) fail(key, "must be finite");
+    }
+    return v;
+  }
+
+  YAML::Node node_;
+  std::string path_;
+  std::set<std::string> read_;
+};
+
+/// Fails unless `v` > 0.
+inline void require_positive(Section& s, const std::string& key, double v) {
+  if (!(v > 0.0)) s.fail(key, "must be > 0");
+}
+
+}  // namespace flockxr::config

@@ -1,0 +1,146 @@
+#include "config/server_config.hpp"
+
+#include "sim/scenario/yaml_section.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdlib>
+#include <filesystem>
+#include <set>
+
+namespace flockxr::server {
+namespace {
+
+using config::ConfigError;
+using config::Section;
+
+std::string env_token(const std::string& session, const char* role) {
+  std::string name = "FLOCKXR_" + session + "_" + role + "_TOKEN";
+  std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) {
+    return std::isalnum(c) ? static_cast<char>(std::toupper(c)) : '_';
+  });
+  const char* value = std::getenv(name.c_str());
+  return value ? value : "";
+}
+
+void read_tokens(Section s, actors::SessionConfig& c) {
+  const std::pair<const char*, session::Role> roles[] = {
+      {"operator", session::Role::kOperator}, {"admin", session::Role::kAdmin}, {"spectator", session::Role::kSpectator}};
+  for (const auto& [key, role] : roles) {
+    std::string token;
+    s.read(key, token);
+    if (const auto env = env_token(c.name, key); !env.empty()) token = env;
+    c.tokens[role] = token;
+  }
+  s.finish();
+}
+
+ServerConfig parse(const YAML::Node& root_node, const std::filesystem::path& folder) {
+  ServerConfig out;
+  Section root(root_node, "");
+  {
+    Section s(root.get("listen"), "listen");
+    s.read("address", out.net.address);
+    int port = out.net.port;
+    s.read("port", port);
+    if (port < 0 || port > 65535) s.fail("port", "must be 0 .. 65535");
+    out.net.port = static_cast<unsigned short>(port);
+    s.finish();
+  }
+  {
+    Section s(root.get("limits"), "limits");
+    s.read("max_frame_bytes", out.net.max_frame_bytes);
+    s.read("max_queue_bytes", out.net.max_queue_bytes);
+    s.read("rate_limit_per_s", out.net.rate_limit_per_s);
+    s.read("rate_burst", out.net.rate_burst);
+    s.read("abuse_limit", out.net.abuse_limit);
+    config::require_positive(s, "rate_limit_per_s", out.net.rate_limit_per_s);
+    config::require_positive(s, "rate_burst", out.net.rate_burst);
+    if (out.net.max_frame_bytes < 64) s.fail("max_frame_bytes", "must be at least 64");
+    s.finish();
+  }
+  double stale = 2.0, status = 1.0;
+  {
+    Section s(root.get("lease"), "lease");
+    s.read("stale_after_s", stale);
+    s.read("status_period_s", status);
+    config::require_positive(s, "stale_after_s", stale);
+    config::require_positive(s, "status_period_s", status);
+    s.finish();
+  }
+  const auto list = root.require("sessions");
+  if (!list.IsSequence() || list.size() == 0) root.fail("sessions", "expected a non-empty list");
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    Section s(list[i], "sessions[" + std::to_string(i) + "]");
+    SessionEntry e;
+    s.require("name");
+    s.read("name", e.session.name);
+    if (e.session.name.empty() || !names.insert(e.session.name).second) s.fail("name", "must be unique and not empty");
+    s.require("scenario");
+    s.read("scenario", e.scenario_path);
+    e.session.lease_stale_after_s = stale;
+    e.session.status_period_s = status;
+    read_tokens(Section(s.get("tokens"), s.child("tokens")), e.session);
+    if (const auto fence = s.get("geofence")) {
+      Section g(fence, s.child("geofence"));
+      Eigen::Vector3d lo, hi;
+      g.require("min");
+      g.require("max");
+      g.read("min", lo);
+      g.read("max", hi);
+      if ((hi.array() <= lo.array()).any()) g.fail("max", "must exceed min on every axis");
+      g.finish();
+      e.session.geofence = std::make_pair(lo, hi);
+    }
+    s.finish();
+    const std::filesystem::path scenario = folder / e.scenario_path;
+    auto loaded = sim::load_scenario(scenario.string());
+    if (!loaded.scenario) throw ConfigError("sessions[" + std::to_string(i) + "].scenario: " + loaded.error);
+    e.scenario_path = scenario.string();
+    e.scenario = std::move(*loaded.scenario);
+    out.sessions.push_back(std::move(e));
+  }
+  root.finish();
+  return out;
+}
+
+}  // namespace
+
+ServerConfigResult load_server_config(const std::string& path) {
+  ServerConfigResult r;
+  try {
+    r.config = parse(YAML::LoadFile(path), std::filesystem::path(path).parent_path());
+  } catch (const ConfigError& e) {
+    r.error = path + ": " + e.what();
+  } catch (const YAML::BadFile&) {
+    r.error = path + ": cannot be opened";
+  } catch (const YAML::Exception& e) {
+    r.error = path + ": " + e.what();
+  }
+  return r;
+}
+
+ServerConfigResult default_server_config(const std::string& scenario_path) {
+  ServerConfigResult r;
+  auto loaded = sim::load_scenario(scenario_path);
+  if (!loaded.scenario) {
+    r.error = loaded.error;
+    return r;
+  }
+  ServerConfig c;
+  SessionEntry e;
+  e.session.name = "paper";
+  for (const char* role : {"operator", "admin", "spectator"})
+    if (const auto env = env_token("paper", role); !env.empty())
+      e.session.tokens[std::string(role) == "operator" ? session::Role::kOperator
+                       : std::string(role) == "admin"  ? session::Role::kAdmin
+                                                       : session::Role::kSpectator] = env;
+  e.scenario_path = scenario_path;
+  e.scenario = std::move(*loaded.scenario);
+  c.sessions.push_back(std::move(e));
+  r.config = std::move(c);
+  return r;
+}
+
+}  // namespace flockxr::server

@@ -1,0 +1,38 @@
+#pragma once
+
+#include "net/ws_server.hpp"
+#include "session/session_actor.hpp"
+#include "sim/scenario/scenario.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace flockxr::server {
+
+/// One session the server runs: its settings and the scenario its simulated drones fly.
+struct SessionEntry {
+  actors::SessionConfig session;
+  std::string scenario_path;  ///< resolved against the config file's folder
+  sim::Scenario scenario;
+};
+
+/// Everything flockxr-server runs with (deploy/server.yaml documents each key).
+struct ServerConfig {
+  NetConfig net;
+  std::vector<SessionEntry> sessions;
+};
+
+/// Reads a server configuration; the error names the key and the line. Scenario paths are
+/// relative to the configuration file. Tokens may also come from the environment:
+/// FLOCKXR_<SESSION>_<ROLE>_TOKEN (upper case) overrides the file.
+struct ServerConfigResult {
+  std::optional<ServerConfig> config;
+  std::string error;
+};
+ServerConfigResult load_server_config(const std::string& path);
+
+/// The default when no file is given: one session "paper" on 127.0.0.1:8080, open to all.
+ServerConfigResult default_server_config(const std::string& scenario_path);
+
+}  // namespace flockxr::server

@@ -1,0 +1,54 @@
+#include "config/server_config.hpp"
+
+#include <doctest/doctest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+using namespace flockxr;
+
+namespace {
+/// Writes `text` to a temporary file, with PAPER standing for the shipped scenario's path.
+std::string write_config(std::string text) {
+  const std::string paper = FLOCKXR_SOURCE_DIR "/deploy/scenarios/paper.yaml";
+  for (auto at = text.find("PAPER"); at != std::string::npos; at = text.find("PAPER")) text.replace(at, 5, paper);
+  const auto path = (std::filesystem::temp_directory_path() / "flockxr_server_config_test.yaml").string();
+  std::ofstream(path) << text;
+  return path;
+}
+}  // namespace
+
+TEST_CASE("the shipped server configuration loads with its session, limits and geofence") {
+  const auto r = server::load_server_config(FLOCKXR_SOURCE_DIR "/deploy/server.yaml");
+  REQUIRE_MESSAGE(r.config.has_value(), r.error);
+  const auto& c = *r.config;
+  CHECK(c.net.address == "127.0.0.1");
+  CHECK(c.net.port == 8080);
+  CHECK(c.net.max_frame_bytes == 65536);
+  REQUIRE(c.sessions.size() == 1);
+  CHECK(c.sessions[0].session.name == "paper");
+  CHECK(c.sessions[0].scenario.drones.size() == 3);
+  CHECK(c.sessions[0].session.geofence.has_value());
+  CHECK(c.sessions[0].session.lease_stale_after_s == 2.0);
+}
+
+TEST_CASE("server configuration errors name the key; tokens come from the environment") {
+  auto r = server::load_server_config(write_config("listen: {port: 70000}\nsessions: [{name: a, scenario: PAPER}]\n"));
+  CHECK(r.error.find("listen.port: must be 0 .. 65535") != std::string::npos);
+  r = server::load_server_config(write_config("sessions: [{name: a, scenario: nowhere.yaml}]\n"));
+  CHECK(r.error.find("sessions[0].scenario") != std::string::npos);
+  CHECK(r.error.find("cannot be opened") != std::string::npos);
+  r = server::load_server_config(write_config("sessions: [{name: a, scenario: PAPER}, {name: a, scenario: PAPER}]\n"));
+  CHECK(r.error.find("must be unique") != std::string::npos);
+  r = server::load_server_config(write_config("lisen: {}\nsessions: [{name: a, scenario: PAPER}]\n"));
+  CHECK(r.error.find("lisen: is not a known key") != std::string::npos);
+
+  setenv("FLOCKXR_LAB_OPERATOR_TOKEN", "from-env", 1);
+  r = server::load_server_config(
+      write_config("sessions: [{name: lab, scenario: PAPER, tokens: {operator: in-file}}]\n"));
+  unsetenv("FLOCKXR_LAB_OPERATOR_TOKEN");
+  REQUIRE_MESSAGE(r.config.has_value(), r.error);
+  CHECK(r.config->sessions[0].session.tokens.at(session::Role::kOperator) == "from-env");
+  std::filesystem::remove(std::filesystem::temp_directory_path() / "flockxr_server_config_test.yaml");
+}

@@ -3,3 +3,8 @@ find_package(Boost 1.81 REQUIRED)
 add_library(flockxr_ws_client ws_client.cpp)
 target_include_directories(flockxr_ws_client PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(flockxr_ws_client PUBLIC flockxr::protocol PRIVATE Boost::headers flockxr::options)
+
+find_package(CLI11 REQUIRED)
+add_executable(flockxr-client main.cpp)
+target_link_libraries(flockxr-client PRIVATE flockxr_ws_client flockxr::scenario flockxr_wire_generated CLI11::CLI11
+  flockxr::options)

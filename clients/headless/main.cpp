@@ -1,0 +1,183 @@
+// flockxr-client: a headless member of a FlockXR session. Joins with any role, prints what
+// arrives, can take control and play the scripted operator of a scenario file (the marker),
+// and records the team's state to CSV.
+#include "protocol/codec.hpp"
+#include "sim/core/scripted_operator.hpp"
+#include "sim/scenario/scenario.hpp"
+#include "ws_client.hpp"
+
+#include "flockxr_generated.h"
+
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <optional>
+
+namespace fb = flockxr::wire;
+using namespace flockxr;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+Eigen::Vector3d vec(const fb::Vec3* v) { return v ? Eigen::Vector3d(v->x(), v->y(), v->z()) : Eigen::Vector3d::Zero(); }
+
+/// The point of the plan `lead_m` ahead of the point nearest to `p`.
+std::optional<Eigen::Vector3d> plan_point(const std::vector<Eigen::Vector3d>& plan, const Eigen::Vector3d& p, double lead_m) {
+  if (plan.empty()) return std::nullopt;
+  std::size_t nearest = 0;
+  for (std::size_t i = 1; i < plan.size(); ++i)
+    if ((plan[i] - p).squaredNorm() < (plan[nearest] - p).squaredNorm()) nearest = i;
+  for (std::size_t i = nearest; i < plan.size(); ++i)
+    if ((plan[i] - plan[nearest]).norm() >= lead_m) return plan[i];
+  return plan.back();
+}
+
+session::Role role_of(const std::string& s) {
+  if (s == "operator") return session::Role::kOperator;
+  if (s == "admin") return session::Role::kAdmin;
+  return session::Role::kSpectator;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Headless FlockXR client: join a session, watch, take control, play a scripted marker."};
+  std::string host = "127.0.0.1", session_name = "paper", role = "spectator", token, name = "flockxr-client";
+  std::string script_path, record_path;
+  int port = 8080;
+  double duration_s = 30.0;
+  bool take_control = false, quiet = false;
+  app.add_option("--host", host)->capture_default_str();
+  app.add_option("--port", port)->capture_default_str()->check(CLI::Range(1, 65535));
+  app.add_option("--session", session_name)->capture_default_str();
+  app.add_option("--role", role, "spectator, operator or admin")->check(CLI::IsMember({"spectator", "operator", "admin"}))
+      ->capture_default_str();
+  app.add_option("--token", token, "The role's token");
+  app.add_option("--name", name)->capture_default_str();
+  app.add_flag("--take-control", take_control, "Acquire control and keep it alive");
+  app.add_option("--script", script_path, "Scenario file whose operator script drives the marker (implies --take-control)");
+  app.add_option("--record", record_path, "CSV file for the team's state");
+  app.add_option("--duration", duration_s, "Seconds to stay (the script also ends at the scenario's goal)")->capture_default_str();
+  app.add_flag("--quiet", quiet, "Print only the summary");
+  CLI11_PARSE(app, argc, argv);
+
+  std::optional<sim::Scenario> scenario;
+  if (!script_path.empty()) {
+    auto loaded = sim::load_scenario(script_path);
+    if (!loaded.scenario) {
+      std::cerr << "flockxr-client: " << loaded.error << "\n";
+      return 2;
+    }
+    scenario = std::move(loaded.scenario);
+    take_control = true;
+  }
+  std::ofstream record;
+  if (!record_path.empty()) {
+    record.open(record_path);
+    if (!record) {
+      std::cerr << "flockxr-client: cannot write " << record_path << "\n";
+      return 2;
+    }
+    record << "t_s,bar_x,bar_y,bar_z,pc_x,pc_y,pc_z,user_force_n,marker_x,marker_y,marker_z\n";
+  }
+
+  client::WsClient ws;
+  if (const auto e = ws.connect(host, static_cast<unsigned short>(port)); !e.empty()) {
+    std::cerr << "flockxr-client: " << e << "\n";
+    return 1;
+  }
+  protocol::Hello hello;
+  hello.session = session_name;
+  hello.role = role_of(role);
+  hello.token = token;
+  hello.name = name;
+  ws.send(hello);
+
+  std::optional<sim::ScriptedOperator> person;
+  if (scenario) person.emplace(scenario->operator_script);
+  std::uint64_t member = 0, epoch = 0;
+  bool holding = false, reached = false;
+  std::vector<Eigen::Vector3d> plan;
+  Eigen::Vector3d bar = Eigen::Vector3d::Zero(), marker = Eigen::Vector3d::Zero();
+  double last_team_t = -1.0;
+  std::size_t frames = 0, errors = 0, team_states = 0, voxels = 0;
+  const auto start = Clock::now();
+  const auto end = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(duration_s));
+  auto next_keep_alive = start, next_print = start;
+
+  while (Clock::now() < end && !ws.closed() && !reached) {
+    if (auto bytes = ws.receive(std::chrono::milliseconds(20))) {
+      ++frames;
+      const auto* e = fb::GetEnvelope(bytes->data());
+      switch (e->message_type()) {
+        case fb::Message::Welcome:
+          member = e->message_as_Welcome()->member_id();
+          std::cout << "joined session '" << session_name << "' as " << role << " (member " << member << ")\n";
+          if (take_control) ws.send(protocol::TakeControl{protocol::ControlAction::kAcquire, 0, 0});
+          break;
+        case fb::Message::ControlStatus: {
+          const auto* s = e->message_as_ControlStatus();
+          holding = s->has_holder() && s->holder() == member;
+          if (holding) epoch = s->epoch();
+          if (!quiet)
+            std::cout << "control: " << (s->has_holder() ? "held by " + s->holder_name()->str() : std::string("free"))
+                      << " (epoch " << s->epoch() << ")" << (s->has_request() ? ", takeover requested" : "") << "\n";
+          break;
+        }
+        case fb::Message::Error:
+          ++errors;
+          std::cout << "error " << fb::EnumNameErrorCode(e->message_as_Error()->code()) << ": "
+                    << e->message_as_Error()->reason()->str() << "\n";
+          break;
+        case fb::Message::OccupancySnapshot: voxels = e->message_as_OccupancySnapshot()->voxels()->size(); break;
+        case fb::Message::OccupancyDelta:
+          voxels += e->message_as_OccupancyDelta()->added()->size();
+          voxels -= std::min<std::size_t>(voxels, e->message_as_OccupancyDelta()->removed()->size());
+          break;
+        case fb::Message::PlanPath: {
+          plan.clear();
+          for (const auto* p : *e->message_as_PlanPath()->points()) plan.push_back(vec(p));
+          break;
+        }
+        case fb::Message::TeamState: {
+          const auto* t = e->message_as_TeamState();
+          ++team_states;
+          bar = vec(t->barycenter());
+          const double dt = last_team_t < 0 ? 0.05 : std::max(1e-3, t->time_s() - last_team_t);
+          last_team_t = t->time_s();
+          if (person && holding) {
+            marker = person->update(dt, bar, plan_point(plan, bar, person->current_lead_m()));
+            ws.send(protocol::UserTarget{epoch, marker, person->velocity()});
+            reached = (bar - scenario->goal).norm() <= scenario->loop.goal_tolerance_m;
+          }
+          if (record) {
+            const auto pc = vec(t->migration_point());
+            record << t->time_s() << "," << bar.x() << "," << bar.y() << "," << bar.z() << "," << pc.x() << "," << pc.y()
+                   << "," << pc.z() << "," << vec(t->user_force()).norm() << "," << marker.x() << "," << marker.y() << ","
+                   << marker.z() << "\n";
+          }
+          break;
+        }
+        default: break;
+      }
+    }
+    const auto now = Clock::now();
+    if (holding && now >= next_keep_alive) {
+      ws.send(protocol::TakeControl{protocol::ControlAction::kKeepAlive, epoch, 0});
+      next_keep_alive = now + std::chrono::milliseconds(500);
+    }
+    if (!quiet && now >= next_print) {
+      std::printf("t=%5.1f s  barycentre (%.2f, %.2f, %.2f)  map %zu voxels  plan %zu points%s\n",
+                  std::chrono::duration<double>(now - start).count(), bar.x(), bar.y(), bar.z(), voxels, plan.size(),
+                  holding ? "  [in control]" : "");
+      next_print = now + std::chrono::seconds(1);
+    }
+  }
+  if (holding) ws.send(protocol::TakeControl{protocol::ControlAction::kRelease, epoch, 0});
+  std::printf("summary: %zu frames, %zu team states, %zu errors, map %zu voxels, %s\n", frames, team_states, errors, voxels,
+              reached ? "reached the goal" : (ws.closed() ? "the server closed the connection" : "time is up"));
+  return ws.closed() && !reached ? 1 : 0;
+}

@@ -58,3 +58,9 @@ add_executable(flockxr_server_config_tests server/server_config_test.cpp)
 target_compile_definitions(flockxr_server_config_tests PRIVATE FLOCKXR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(flockxr_server_config_tests PRIVATE flockxr_server_config flockxr_doctest_main flockxr::options)
 doctest_discover_tests(flockxr_server_config_tests TEST_PREFIX "server: ")
+
+# The two programs as separate processes over 127.0.0.1 (about 30 s).
+add_test(NAME "net: flockxr-client drives flockxr-server's team to the goal"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/net/client_server_test.sh $<TARGET_FILE:flockxr-server>
+                 $<TARGET_FILE:flockxr-client> ${PROJECT_SOURCE_DIR}/deploy/scenarios/paper.yaml)
+set_tests_properties("net: flockxr-client drives flockxr-server's team to the goal" PROPERTIES TIMEOUT 150)

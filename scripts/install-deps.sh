@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   cmake g++ ccache pkg-config
-  libeigen3-dev liboctomap-dev libdynamicedt3d-dev
+  libeigen3-dev liboctomap-dev
   libyaml-cpp-dev libcli11-dev
   libflatbuffers-dev flatbuffers-compiler
   libcaf-dev libboost1.81-dev

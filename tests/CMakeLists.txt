@@ -64,3 +64,7 @@ add_test(NAME "net: flockxr-client drives flockxr-server's team to the goal"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/net/client_server_test.sh $<TARGET_FILE:flockxr-server>
                  $<TARGET_FILE:flockxr-client> ${PROJECT_SOURCE_DIR}/deploy/scenarios/paper.yaml)
 set_tests_properties("net: flockxr-client drives flockxr-server's team to the goal" PROPERTIES TIMEOUT 150)
+
+add_executable(flockxr_frame_queue_tests net/frame_queue_test.cpp)
+target_link_libraries(flockxr_frame_queue_tests PRIVATE flockxr_net flockxr_doctest_main flockxr::options)
+doctest_discover_tests(flockxr_frame_queue_tests TEST_PREFIX "net: ")

@@ -103,6 +103,7 @@ int main(int argc, char** argv) {
   std::vector<Eigen::Vector3d> plan;
   Eigen::Vector3d bar = Eigen::Vector3d::Zero(), marker = Eigen::Vector3d::Zero();
   double last_team_t = -1.0;
+  std::string last_control;
   std::size_t frames = 0, errors = 0, team_states = 0, voxels = 0;
   const auto start = Clock::now();
   const auto end = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(duration_s));
@@ -122,9 +123,10 @@ int main(int argc, char** argv) {
           const auto* s = e->message_as_ControlStatus();
           holding = s->has_holder() && s->holder() == member;
           if (holding) epoch = s->epoch();
-          if (!quiet)
-            std::cout << "control: " << (s->has_holder() ? "held by " + s->holder_name()->str() : std::string("free"))
-                      << " (epoch " << s->epoch() << ")" << (s->has_request() ? ", takeover requested" : "") << "\n";
+          const std::string line = "control: " + (s->has_holder() ? "held by " + s->holder_name()->str() : std::string("free")) +
+                                   " (epoch " + std::to_string(s->epoch()) + ")" + (s->has_request() ? ", takeover requested" : "");
+          if (!quiet && line != last_control) std::cout << line << "\n";  // the 1 Hz repeats are not news
+          last_control = line;
           break;
         }
         case fb::Message::Error:

@@ -71,6 +71,24 @@ std::chrono::milliseconds period(const SessionConfig& c) {
   return std::chrono::milliseconds(static_cast<long>(c.status_period_s * 1000.0));
 }
 
+/// True when member `id` may command the team with `epoch` and the position lies inside the
+/// geofence; otherwise the member gets an Error frame naming the cause.
+bool admit_command(caf::event_based_actor* self, const SessionState& s, session::MemberId id, std::uint64_t epoch,
+                   const Eigen::Vector3d& position, const char* what) {
+  const auto member = s.members.find(id);
+  if (member == s.members.end()) return false;
+  const auto check = s.lease.check_command(id, epoch, seconds_since(self, s));
+  if (!check.ok()) {
+    send_error(self, member->second.handle, code_of(check.error), std::string(what) + " refused: " + session::to_string(check.error));
+    return false;
+  }
+  if (const auto why = outside_fence(s.config, position, what); !why.empty()) {
+    send_error(self, member->second.handle, protocol::ErrorCode::kOutOfGeofence, why);
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 caf::behavior session_actor(caf::event_based_actor* self, SessionConfig config, caf::actor team, caf::actor map) {
@@ -143,33 +161,13 @@ caf::behavior session_actor(caf::event_based_actor* self, SessionConfig config, 
         }
       },
       [=](target_atom, session::MemberId id, const protocol::UserTarget& m) {
-        auto& s = *state;
-        const auto member = s.members.find(id);
-        if (member == s.members.end()) return;
-        const auto check = s.lease.check_command(id, m.epoch, seconds_since(self, s));
-        if (!check.ok()) {
-          send_error(self, member->second.handle, code_of(check.error),
-                     std::string("user_target refused: ") + session::to_string(check.error));
-          return;
-        }
-        if (const auto why = outside_fence(s.config, m.position, "user_target"); !why.empty())
-          return send_error(self, member->second.handle, protocol::ErrorCode::kOutOfGeofence, why);
-        self->send(s.team, marker_atom::value, std::optional<team::Marker>{team::Marker{m.position, m.velocity}});
+        if (admit_command(self, *state, id, m.epoch, m.position, "user_target"))
+          self->send(state->team, marker_atom::value, std::optional<team::Marker>{team::Marker{m.position, m.velocity}});
       },
       [=](goal_atom, session::MemberId id, const protocol::FinalGoal& m) {
-        auto& s = *state;
-        const auto member = s.members.find(id);
-        if (member == s.members.end()) return;
-        const auto check = s.lease.check_command(id, m.epoch, seconds_since(self, s));
-        if (!check.ok()) {
-          send_error(self, member->second.handle, code_of(check.error),
-                     std::string("final_goal refused: ") + session::to_string(check.error));
-          return;
-        }
-        if (const auto why = outside_fence(s.config, m.position, "final_goal"); !why.empty())
-          return send_error(self, member->second.handle, protocol::ErrorCode::kOutOfGeofence, why);
-        self->send(s.team, final_atom::value, m.position);
-        broadcast(self, s, protocol::encode_final_goal(m));
+        if (!admit_command(self, *state, id, m.epoch, m.position, "final_goal")) return;
+        self->send(state->team, final_atom::value, m.position);
+        broadcast(self, *state, protocol::encode_final_goal(m));
       },
       [=](frame_atom, const protocol::Frame& frame) { broadcast(self, *state, frame); },
       [=](tick_atom) {

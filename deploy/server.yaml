@@ -5,6 +5,13 @@ listen:
   address: 127.0.0.1      # bind address; 0.0.0.0 inside a container
   port: 8080              # 0 picks any free port (printed at start)
 
+tls:                      # https and wss: a headset's browser allows WebXR only on a secure origin
+  enabled: false
+  certificate_file: ""    # PEM chain, relative to this file ...
+  key_file: ""            # ... and its PEM key
+  self_signed: false      # without files: a self-signed certificate made at start (trust it once)
+  self_signed_names: "localhost,127.0.0.1"   # names and addresses it is valid for
+
 limits:                   # per client connection
   max_frame_bytes: 65536  # larger frames are refused with an Oversized error
   max_queue_bytes: 8388608  # a client whose send queue grows past this is dropped (SlowClient)

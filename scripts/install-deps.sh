@@ -8,7 +8,7 @@ packages=(
   libeigen3-dev liboctomap-dev
   libyaml-cpp-dev libcli11-dev
   libflatbuffers-dev flatbuffers-compiler
-  libcaf-dev libboost1.81-dev
+  libcaf-dev libboost1.81-dev libssl-dev
   doctest-dev libbenchmark-dev
 )
 

@@ -29,9 +29,10 @@ target_link_libraries(flockxr_embedded PUBLIC flockxr::actors PRIVATE flockxr::o
 
 # HTTP + WebSocket with Boost.Beast (headers only; kept in one translation unit).
 find_package(Boost 1.81 REQUIRED)
-add_library(flockxr_net net/ws_server.cpp net/frame_queue.cpp)
+find_package(OpenSSL REQUIRED)
+add_library(flockxr_net net/ws_server.cpp net/frame_queue.cpp net/tls_context.cpp)
 target_include_directories(flockxr_net PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(flockxr_net PUBLIC flockxr::actors PRIVATE Boost::headers flockxr::options)
+target_link_libraries(flockxr_net PUBLIC flockxr::actors Boost::headers OpenSSL::SSL OpenSSL::Crypto PRIVATE flockxr::options)
 
 # The server's configuration file (YAML).
 find_package(yaml-cpp REQUIRED)

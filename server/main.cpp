@@ -30,6 +30,8 @@ int main(int argc, char** argv) {
   std::string config_path, scenario_path = FLOCKXR_DEFAULT_SCENARIO, address;
   int port = -1;
   double run_for_s = 0.0;
+  bool self_signed = false;
+  app.add_flag("--tls-self-signed", self_signed, "Serve https/wss with a self-signed certificate made at start");
   app.add_option("--config", config_path, "Server configuration (YAML, see deploy/server.yaml)");
   app.add_option("--scenario", scenario_path, "Scenario of the default session 'paper' (without --config)")
       ->capture_default_str();
@@ -46,6 +48,12 @@ int main(int argc, char** argv) {
   server::ServerConfig& config = *loaded.config;
   if (!address.empty()) config.net.address = address;
   if (port >= 0) config.net.port = static_cast<unsigned short>(port);
+  if (self_signed) {
+    config.net.tls.enabled = true;
+    config.net.tls.self_signed = true;
+  }
+  const char* scheme = config.net.tls.enabled ? "https" : "http";
+  const char* ws_scheme = config.net.tls.enabled ? "wss" : "ws";
 
   caf::actor_system_config cfg;
   caf::actor_system system{cfg};
@@ -70,8 +78,8 @@ int main(int argc, char** argv) {
   for (const auto& entry : config.sessions)
     std::cout << "flockxr-server: session '" << entry.session.name << "' with " << entry.scenario.drones.size()
               << " simulated drones (" << entry.scenario_path << ")\n";
-  std::cout << "flockxr-server: open http://" << config.net.address << ":" << bound << "/  (WebSocket ws://"
-            << config.net.address << ":" << bound << "/ws, health /healthz)" << std::endl;
+  std::cout << "flockxr-server: open " << scheme << "://" << config.net.address << ":" << bound << "/  (WebSocket "
+            << ws_scheme << "://" << config.net.address << ":" << bound << "/ws, health /healthz)" << std::endl;
 
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);

@@ -49,7 +49,7 @@ int main(int argc, char** argv) {
   std::string script_path, record_path;
   int port = 8080;
   double duration_s = 30.0;
-  bool take_control = false, quiet = false;
+  bool take_control = false, quiet = false, tls = false;
   app.add_option("--host", host)->capture_default_str();
   app.add_option("--port", port)->capture_default_str()->check(CLI::Range(1, 65535));
   app.add_option("--session", session_name)->capture_default_str();
@@ -62,6 +62,7 @@ int main(int argc, char** argv) {
   app.add_option("--record", record_path, "CSV file for the team's state");
   app.add_option("--duration", duration_s, "Seconds to stay (the script also ends at the scenario's goal)")->capture_default_str();
   app.add_flag("--quiet", quiet, "Print only the summary");
+  app.add_flag("--tls", tls, "wss:// (the server's certificate is not verified)");
   CLI11_PARSE(app, argc, argv);
 
   std::optional<sim::Scenario> scenario;
@@ -85,7 +86,7 @@ int main(int argc, char** argv) {
   }
 
   client::WsClient ws;
-  if (const auto e = ws.connect(host, static_cast<unsigned short>(port)); !e.empty()) {
+  if (const auto e = ws.connect(host, static_cast<unsigned short>(port), "/ws", tls); !e.empty()) {
     std::cerr << "flockxr-client: " << e << "\n";
     return 1;
   }

@@ -20,8 +20,10 @@ class WsClient {
   WsClient(const WsClient&) = delete;
   WsClient& operator=(const WsClient&) = delete;
 
-  /// Connects to ws://host:port/path; returns an empty string or why it failed.
-  std::string connect(const std::string& host, unsigned short port, const std::string& path = "/ws");
+  /// Connects to ws://host:port/path (wss:// with `tls`; the server's certificate is not
+  /// verified: the server's own self-signed one is the usual case); returns an empty string or
+  /// why it failed.
+  std::string connect(const std::string& host, unsigned short port, const std::string& path = "/ws", bool tls = false);
   /// Sends one binary frame (raw bytes: tests send malformed ones too).
   std::string send(const std::vector<std::uint8_t>& bytes);
   std::string send(const protocol::ClientMessage& message);

@@ -59,6 +59,22 @@ ServerConfig parse(const YAML::Node& root_node, const std::filesystem::path& fol
     if (out.net.max_frame_bytes < 64) s.fail("max_frame_bytes", "must be at least 64");
     s.finish();
   }
+  {
+    Section s(root.get("tls"), "tls");
+    auto& t = out.net.tls;
+    s.read("enabled", t.enabled);
+    s.read("certificate_file", t.certificate_file);
+    s.read("key_file", t.key_file);
+    s.read("self_signed", t.self_signed);
+    s.read("self_signed_names", t.self_signed_names);
+    for (std::string* f : {&t.certificate_file, &t.key_file})
+      if (!f->empty() && std::filesystem::path(*f).is_relative()) *f = (folder / *f).string();
+    if (t.enabled && t.certificate_file.empty() != t.key_file.empty())
+      s.fail("", "give both certificate_file and key_file, or neither");
+    if (t.enabled && t.certificate_file.empty() && !t.self_signed)
+      s.fail("", "enabled needs certificate_file and key_file, or self_signed: true");
+    s.finish();
+  }
   double stale = 2.0, status = 1.0;
   {
     Section s(root.get("lease"), "lease");

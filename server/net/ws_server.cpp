@@ -2,12 +2,15 @@
 
 #include "common/messages.hpp"
 #include "net/frame_queue.hpp"
+#include "net/tls_context.hpp"
 #include "protocol/codec.hpp"
 
 #include <boost/asio.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
+#include <boost/beast/ssl.hpp>
 #include <boost/beast/websocket.hpp>
+#include <boost/beast/websocket/ssl.hpp>
 
 #include <atomic>
 #include <chrono>
@@ -30,7 +33,17 @@ using tcp = asio::ip::tcp;
 using inbound_atom = caf::atom_constant<caf::atom("inbound")>;  ///< (inbound, ClientMessage) from the socket
 using closed_atom = caf::atom_constant<caf::atom("closed")>;    ///< the socket closed
 
-class WsConnection;
+/// What the connection actor and the server know of a WebSocket connection, plain or TLS.
+class Connection {
+ public:
+  virtual ~Connection() = default;
+  /// Queues a frame for this client (io thread only).
+  virtual void send(const protocol::Frame& frame) = 0;
+  /// Says why and closes (io thread only).
+  virtual void close_with(protocol::ErrorCode code, const std::string& reason) = 0;
+  /// After the io thread stopped: lets the connection actor go (it would wait forever).
+  virtual void abandon() = 0;
+};
 
 /// Shared by the io thread and the connection actors.
 struct Shared {
@@ -39,7 +52,8 @@ struct Shared {
   caf::actor_system* system = nullptr;
   std::map<std::string, caf::actor> sessions;
   std::mutex mutex;
-  std::set<std::shared_ptr<WsConnection>> connections;
+  std::set<std::shared_ptr<Connection>> connections;
+  std::shared_ptr<asio::ssl::context> tls;
   std::atomic<bool> stopping{false};
 };
 
@@ -53,21 +67,20 @@ FrameClass class_of(protocol::ServerMessage m) {
   }
 }
 
-/// One browser's WebSocket: reads client frames, validates them at the edge and hands them
-/// to its connection actor; writes the frames the actor sends, one write at a time.
-class WsConnection : public std::enable_shared_from_this<WsConnection> {
+/// One browser's WebSocket over `Stream` (TCP, or TLS over TCP): reads client frames,
+/// validates them at the edge and hands them to its connection actor; writes the frames the
+/// actor sends, one write at a time.
+template <class Stream>
+class WsConnection : public Connection, public std::enable_shared_from_this<WsConnection<Stream>> {
  public:
-  WsConnection(tcp::socket socket, std::shared_ptr<Shared> shared)
-      : ws_(std::move(socket)), shared_(std::move(shared)), queue_(shared_->config.max_queue_bytes) {}
+  WsConnection(Stream&& stream, std::shared_ptr<Shared> shared)
+      : ws_(std::move(stream)), shared_(std::move(shared)), queue_(shared_->config.max_queue_bytes) {}
 
   void start(http::request<http::string_body> request);
-  /// Queues a frame for this client (io thread only).
-  void send(const protocol::Frame& frame);
-  /// Says why and closes (io thread only).
-  void close_with(protocol::ErrorCode code, const std::string& reason);
+  void send(const protocol::Frame& frame) override;
+  void close_with(protocol::ErrorCode code, const std::string& reason) override;
   void attach(caf::actor actor) { actor_ = std::move(actor); }
-  /// After the io thread stopped: lets the connection actor go (it would wait forever).
-  void abandon() {
+  void abandon() override {
     if (!finished_ && actor_) caf::anon_send(actor_, closed_atom::value);
     finished_ = true;
   }
@@ -79,7 +92,7 @@ class WsConnection : public std::enable_shared_from_this<WsConnection> {
   void finish();
   bool take_token();
 
-  websocket::stream<beast::tcp_stream> ws_;
+  websocket::stream<Stream> ws_;
   std::shared_ptr<Shared> shared_;
   beast::flat_buffer buffer_;
   FrameQueue queue_;
@@ -95,7 +108,7 @@ class WsConnection : public std::enable_shared_from_this<WsConnection> {
 
 /// The connection actor: one per socket. Joins the session on Hello and forwards the member's
 /// commands with its member id; everything the session sends goes back to the socket.
-caf::behavior connection_actor(caf::event_based_actor* self, std::weak_ptr<WsConnection> socket,
+caf::behavior connection_actor(caf::event_based_actor* self, std::weak_ptr<Connection> socket,
                                std::shared_ptr<Shared> shared) {
   auto member = std::make_shared<session::MemberId>(0);
   auto joined = std::make_shared<caf::actor>();
@@ -148,19 +161,21 @@ caf::behavior connection_actor(caf::event_based_actor* self, std::weak_ptr<WsCon
   };
 }
 
-void WsConnection::start(http::request<http::string_body> request) {
+template <class Stream>
+void WsConnection<Stream>::start(http::request<http::string_body> request) {
   ws_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
   // Frames a little over the limit get a clean refusal; far larger ones end the connection.
   ws_.read_message_max(4 * shared_->config.max_frame_bytes);
   ws_.binary(true);
   tokens_ = shared_->config.rate_burst;
-  ws_.async_accept(request, [self = shared_from_this()](beast::error_code ec) {
+  ws_.async_accept(request, [self = this->shared_from_this()](beast::error_code ec) {
     if (ec) return self->finish();
     self->read();
   });
 }
 
-bool WsConnection::take_token() {
+template <class Stream>
+bool WsConnection<Stream>::take_token() {
   const auto now = std::chrono::steady_clock::now();
   tokens_ = std::min(shared_->config.rate_burst,
                      tokens_ + shared_->config.rate_limit_per_s * std::chrono::duration<double>(now - last_refill_).count());
@@ -170,11 +185,13 @@ bool WsConnection::take_token() {
   return true;
 }
 
-void WsConnection::read() {
-  ws_.async_read(buffer_, [self = shared_from_this()](beast::error_code ec, std::size_t n) { self->on_read(ec, n); });
+template <class Stream>
+void WsConnection<Stream>::read() {
+  ws_.async_read(buffer_, [self = this->shared_from_this()](beast::error_code ec, std::size_t n) { self->on_read(ec, n); });
 }
 
-void WsConnection::on_read(beast::error_code ec, std::size_t) {
+template <class Stream>
+void WsConnection<Stream>::on_read(beast::error_code ec, std::size_t) {
   if (ec) return finish();  // closed by the peer, a timeout, or a frame far over the limit
   const auto data = buffer_.cdata();
   const std::span<const std::uint8_t> bytes(static_cast<const std::uint8_t*>(data.data()), data.size());
@@ -198,31 +215,34 @@ void WsConnection::on_read(beast::error_code ec, std::size_t) {
   read();
 }
 
-void WsConnection::send(const protocol::Frame& frame) {
+template <class Stream>
+void WsConnection<Stream>::send(const protocol::Frame& frame) {
   if (closing_ || finished_) return;
   if (!queue_.push(class_of(protocol::server_message_of(frame)), static_cast<int>(protocol::server_message_of(frame)), frame))
     return close_with(protocol::ErrorCode::kSlowClient, "the client does not keep up with its frames");
   if (!writing_) write_next();
 }
 
-void WsConnection::write_next() {
+template <class Stream>
+void WsConnection<Stream>::write_next() {
   auto next = queue_.pop();
   if (!next) {
     writing_ = false;
     if (closing_) {
-      ws_.async_close(websocket::close_code::normal, [self = shared_from_this()](beast::error_code) { self->finish(); });
+      ws_.async_close(websocket::close_code::normal, [self = this->shared_from_this()](beast::error_code) { self->finish(); });
     }
     return;
   }
   writing_ = true;
   current_ = std::move(*next);
-  ws_.async_write(asio::buffer(*current_), [self = shared_from_this()](beast::error_code ec, std::size_t) {
+  ws_.async_write(asio::buffer(*current_), [self = this->shared_from_this()](beast::error_code ec, std::size_t) {
     if (ec) return self->finish();
     self->write_next();
   });
 }
 
-void WsConnection::close_with(protocol::ErrorCode code, const std::string& reason) {
+template <class Stream>
+void WsConnection<Stream>::close_with(protocol::ErrorCode code, const std::string& reason) {
   if (closing_ || finished_) return;
   queue_ = FrameQueue(shared_->config.max_queue_bytes);
   queue_.push(FrameClass::kControl, 0, protocol::encode_error({code, reason}));
@@ -230,26 +250,28 @@ void WsConnection::close_with(protocol::ErrorCode code, const std::string& reaso
   if (!writing_) write_next();
 }
 
-void WsConnection::finish() {
+template <class Stream>
+void WsConnection<Stream>::finish() {
   if (finished_) return;
   finished_ = true;
   if (actor_) caf::anon_send(actor_, closed_atom::value);
   beast::error_code ignored;
   beast::get_lowest_layer(ws_).socket().close(ignored);
   std::lock_guard<std::mutex> lock(shared_->mutex);
-  shared_->connections.erase(shared_from_this());
+  shared_->connections.erase(this->shared_from_this());
 }
 
-/// One plain HTTP exchange: /healthz, the status page, or the upgrade to /ws.
-class HttpSession : public std::enable_shared_from_this<HttpSession> {
+/// One HTTP exchange over `Stream`: /healthz, the status page, or the upgrade to /ws.
+template <class Stream>
+class HttpSession : public std::enable_shared_from_this<HttpSession<Stream>> {
  public:
-  HttpSession(tcp::socket socket, std::shared_ptr<Shared> shared) : stream_(std::move(socket)), shared_(std::move(shared)) {}
+  HttpSession(Stream&& stream, std::shared_ptr<Shared> shared) : stream_(std::move(stream)), shared_(std::move(shared)) {}
 
   void start() {
     parser_.emplace();
     parser_->body_limit(16 * 1024);
-    stream_.expires_after(std::chrono::seconds(10));
-    http::async_read(stream_, buffer_, *parser_, [self = shared_from_this()](beast::error_code ec, std::size_t) {
+    beast::get_lowest_layer(stream_).expires_after(std::chrono::seconds(10));
+    http::async_read(stream_, buffer_, *parser_, [self = this->shared_from_this()](beast::error_code ec, std::size_t) {
       if (!ec) self->handle(parser_release(*self));
     });
   }
@@ -260,8 +282,9 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   void handle(http::request<http::string_body> req) {
     if (websocket::is_upgrade(req)) {
       if (req.target() != "/ws") return respond(http::status::not_found, "text/plain", "WebSocket is at /ws\n", req);
-      auto conn = std::make_shared<WsConnection>(stream_.release_socket(), shared_);
-      conn->attach(shared_->system->spawn(connection_actor, std::weak_ptr<WsConnection>(conn), shared_));
+      beast::get_lowest_layer(stream_).expires_never();
+      auto conn = std::make_shared<WsConnection<Stream>>(std::move(stream_), shared_);
+      conn->attach(shared_->system->spawn(connection_actor, std::weak_ptr<Connection>(conn), shared_));
       {
         std::lock_guard<std::mutex> lock(shared_->mutex);
         shared_->connections.insert(conn);
@@ -287,13 +310,13 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     res->keep_alive(false);
     res->body() = std::move(body);
     res->prepare_payload();
-    http::async_write(stream_, *res, [self = shared_from_this(), res](beast::error_code, std::size_t) {
+    http::async_write(stream_, *res, [self = this->shared_from_this(), res](beast::error_code, std::size_t) {
       beast::error_code ignored;
-      self->stream_.socket().shutdown(tcp::socket::shutdown_send, ignored);
+      beast::get_lowest_layer(self->stream_).socket().shutdown(tcp::socket::shutdown_send, ignored);
     });
   }
 
-  beast::tcp_stream stream_;
+  Stream stream_;
   std::shared_ptr<Shared> shared_;
   beast::flat_buffer buffer_;
   std::optional<http::request_parser<http::string_body>> parser_;
@@ -310,7 +333,17 @@ struct WsServer::Impl {
   void accept() {
     acceptor->async_accept([this](beast::error_code ec, tcp::socket socket) {
       if (ec || shared->stopping) return;
-      std::make_shared<HttpSession>(std::move(socket), shared)->start();
+      if (!shared->tls) {
+        std::make_shared<HttpSession<beast::tcp_stream>>(beast::tcp_stream(std::move(socket)), shared)->start();
+      } else {
+        using TlsStream = beast::ssl_stream<beast::tcp_stream>;
+        auto tls = std::make_shared<TlsStream>(beast::tcp_stream(std::move(socket)), *shared->tls);
+        beast::get_lowest_layer(*tls).expires_after(std::chrono::seconds(10));
+        tls->async_handshake(asio::ssl::stream_base::server, [tls, s = shared](beast::error_code hec) {
+          if (hec) return;  // not TLS, or refused: nothing to answer on a broken handshake
+          std::make_shared<HttpSession<TlsStream>>(std::move(*tls), s)->start();
+        });
+      }
       accept();
     });
   }
@@ -327,6 +360,11 @@ WsServer::~WsServer() { stop("the server is shutting down"); }
 
 std::variant<unsigned short, std::string> WsServer::start() {
   auto& shared = *impl_->shared;
+  if (shared.config.tls.enabled) {
+    auto ctx = make_tls_context(shared.config.tls);
+    if (auto* why = std::get_if<std::string>(&ctx)) return *why;
+    shared.tls = std::get<std::shared_ptr<asio::ssl::context>>(ctx);
+  }
   beast::error_code ec;
   const auto address = asio::ip::make_address(shared.config.address, ec);
   if (ec) return "invalid address '" + shared.config.address + "': " + ec.message();
@@ -352,7 +390,7 @@ void WsServer::stop(const std::string& reason) {
     asio::post(shared->ioc, [this, shared, reason] {
       beast::error_code ignored;
       if (impl_->acceptor) impl_->acceptor->close(ignored);
-      std::set<std::shared_ptr<WsConnection>> open;
+      std::set<std::shared_ptr<Connection>> open;
       {
         std::lock_guard<std::mutex> lock(shared->mutex);
         open = shared->connections;
@@ -364,7 +402,7 @@ void WsServer::stop(const std::string& reason) {
     shared->ioc.stop();
     impl_->io_thread.join();
   }
-  std::set<std::shared_ptr<WsConnection>> open;
+  std::set<std::shared_ptr<Connection>> open;
   {
     std::lock_guard<std::mutex> lock(shared->mutex);
     open.swap(shared->connections);

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "net/tls_context.hpp"
+
 #include <caf/all.hpp>
 
 #include <cstddef>
@@ -19,6 +21,7 @@ struct NetConfig {
   double rate_limit_per_s = 200.0;                ///< client frames per second (token bucket) ...
   double rate_burst = 400.0;                      ///< ... and the burst it allows
   std::size_t abuse_limit = 100;                  ///< refusals before the connection is closed
+  TlsConfig tls;                                  ///< https and wss instead of http and ws
 };
 
 /// HTTP and WebSocket on one port with Boost.Beast: GET /healthz, GET / (a status page),

@@ -194,6 +194,21 @@ TEST_CASE("a flood is rate limited and a client that keeps abusing is dropped wi
   CHECK(c.closed());  // dropped after the abuse limit
 }
 
+TEST_CASE("wss with a self-signed certificate made at start") {
+  server::NetConfig net;
+  net.tls.enabled = true;
+  net.tls.self_signed = true;
+  Stack stack(net);
+  client::WsClient plain;
+  CHECK(plain.connect("127.0.0.1", stack.port) != "");  // no plain WebSocket on a TLS port
+  client::WsClient c;
+  REQUIRE(c.connect("127.0.0.1", stack.port, "/ws", true) == "");
+  c.send(hello(session::Role::kSpectator, ""));
+  std::vector<std::uint8_t> buf;
+  CHECK(await(c, fb::Message::Welcome, buf) != nullptr);
+  CHECK(await(c, fb::Message::TeamState, buf) != nullptr);
+}
+
 TEST_CASE("health, status page and unknown paths over HTTP; shutdown tells clients why") {
   Stack stack;
   client::WsClient c;

@@ -194,6 +194,79 @@ TEST_CASE("a flood is rate limited and a client that keeps abusing is dropped wi
   CHECK(c.closed());  // dropped after the abuse limit
 }
 
+/// Joins `c` and returns its member id.
+std::uint64_t join_as(client::WsClient& c, unsigned short port, session::Role role, const std::string& token) {
+  REQUIRE(c.connect("127.0.0.1", port) == "");
+  c.send(hello(role, token));
+  std::vector<std::uint8_t> buf;
+  const auto* w = await(c, fb::Message::Welcome, buf);
+  REQUIRE(w != nullptr);
+  return w->message_as_Welcome()->member_id();
+}
+
+/// The newest control status `c` received within `timeout` satisfying `pred`.
+template <typename Pred>
+bool await_status(client::WsClient& c, Pred pred, std::uint64_t* epoch = nullptr, std::chrono::milliseconds timeout = 3000ms) {
+  std::vector<std::uint8_t> buf;
+  const auto end = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < end) {
+    const auto* e = await(c, fb::Message::ControlStatus, buf, 200ms);
+    if (e == nullptr) continue;
+    const auto* s = e->message_as_ControlStatus();
+    if (pred(s)) {
+      if (epoch) *epoch = s->epoch();
+      return true;
+    }
+  }
+  return false;
+}
+
+TEST_CASE("two operators and a spectator: a handover, and the holder disconnecting") {
+  Stack stack;
+  client::WsClient a, b, watcher;
+  const auto ida = join_as(a, stack.port, session::Role::kOperator, "op");
+  const auto idb = join_as(b, stack.port, session::Role::kOperator, "op");
+  join_as(watcher, stack.port, session::Role::kSpectator, "");
+
+  a.send(protocol::TakeControl{protocol::ControlAction::kAcquire, 0, 0});
+  std::uint64_t epoch = 0;
+  REQUIRE(await_status(a, [&](auto* s) { return s->has_holder() && s->holder() == ida; }, &epoch));
+  CHECK(await_status(watcher, [&](auto* s) { return s->has_holder() && s->holder() == ida; }));
+
+  b.send(protocol::TakeControl{protocol::ControlAction::kRequestTakeover, 0, 0});
+  REQUIRE(await_status(a, [&](auto* s) { return s->has_request() && s->takeover_requester() == idb; }));
+  a.send(protocol::TakeControl{protocol::ControlAction::kGrantTakeover, epoch, idb});
+  std::uint64_t epoch_b = 0;
+  REQUIRE(await_status(b, [&](auto* s) { return s->has_holder() && s->holder() == idb; }, &epoch_b));
+  CHECK(epoch_b > epoch);
+  CHECK(await_status(watcher, [&](auto* s) { return s->has_holder() && s->holder() == idb; }));
+
+  // The old holder's commands are refused now.
+  a.send(protocol::UserTarget{epoch, Eigen::Vector3d(1, 0, 1), Eigen::Vector3d::Zero()});
+  std::vector<std::uint8_t> buf;
+  const auto* e = await(a, fb::Message::Error, buf);
+  REQUIRE(e != nullptr);
+  CHECK(e->message_as_Error()->code() == fb::ErrorCode::NotHolder);
+
+  b.close();  // the holder disconnects: control is free, the team holds
+  CHECK(await_status(watcher, [&](auto* s) { return !s->has_holder(); }));
+}
+
+TEST_CASE("a stalled client does not slow another") {
+  Stack stack;
+  client::WsClient stalled, reader;
+  join_as(stalled, stack.port, session::Role::kSpectator, "");  // never reads again
+  join_as(reader, stack.port, session::Role::kSpectator, "");
+  std::vector<std::uint8_t> buf;
+  std::size_t states = 0;
+  const auto start = std::chrono::steady_clock::now();
+  while (std::chrono::steady_clock::now() - start < 3s)
+    if (await(reader, fb::Message::TeamState, buf, 200ms) != nullptr) ++states;
+  // TeamState is published at 20 Hz: the reader gets it at full rate while the other stalls.
+  CHECK(states >= 50);
+  CHECK_FALSE(reader.closed());
+}
+
 TEST_CASE("wss with a self-signed certificate made at start") {
   server::NetConfig net;
   net.tls.enabled = true;

@@ -6,3 +6,4 @@ add_executable(flockxr-bench
   team_bench.cpp)
 target_link_libraries(flockxr-bench PRIVATE flockxr::map flockxr::planner flockxr::sim flockxr::team octomap
   benchmark::benchmark benchmark::benchmark_main flockxr::options)
+add_subdirectory(load)

@@ -56,6 +56,7 @@ int main(int argc, char** argv) {
   const char* ws_scheme = config.net.tls.enabled ? "wss" : "ws";
 
   caf::actor_system_config cfg;
+  cfg.set("scheduler.policy", caf::atom("sharing"));  // wakes workers at once: no polling sleeps, less CPU
   caf::actor_system system{cfg};
   std::vector<server::EmbeddedSession> sessions;
   std::map<std::string, caf::actor> by_name;

@@ -46,7 +46,8 @@ caf::behavior sim_drone_actor(caf::event_based_actor* self, SimDroneConfig confi
         sim::step_drone(s.drone, s.command, s.config.dynamics, dt);
         turn_toward_motion(s.drone, dt);
         s.clock_s += dt;
-        self->send(team, odom_atom::value, s.config.index, s.drone);
+        const double stamp = std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+        self->send(team, odom_atom::value, s.config.index, s.drone, stamp);
         if (s.config.world && s.clock_s >= s.next_cloud_s) {
           Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
           T.translate(s.drone.p);

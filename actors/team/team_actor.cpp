@@ -14,6 +14,7 @@ struct DroneSlot {
   std::optional<sim::DroneState> state;
   caf::actor handle;
   double last_seen_s = -1e9;
+  double stamp_s = 0.0;
 };
 
 struct TeamState {
@@ -54,12 +55,13 @@ caf::behavior team_actor(caf::event_based_actor* self, TeamActorConfig config, c
   self->delayed_send(self, period, tick_atom::value);
 
   return {
-      [=](odom_atom, std::size_t index, const sim::DroneState& drone) {
+      [=](odom_atom, std::size_t index, const sim::DroneState& drone, double stamp_s) {
         if (index >= state->slots.size() || !drone.p.allFinite() || !drone.v.allFinite()) return;
         auto& slot = state->slots[index];
         slot.state = drone;
         slot.handle = caf::actor_cast<caf::actor>(self->current_sender());
         slot.last_seen_s = state->clock_s;
+        slot.stamp_s = stamp_s;
       },
       [=](subscribe_atom, const caf::actor& session) { state->session = session; },
       [=](marker_atom, const std::optional<team::Marker>& marker) { state->marker = marker; },
@@ -134,10 +136,11 @@ caf::behavior team_actor(caf::event_based_actor* self, TeamActorConfig config, c
           self->send(s.slots[live[k]].handle, command_atom::value, sim::DroneCommand{c.p, c.v, c.a});
         }
 
-        if (s.session && s.clock_s >= s.next_publish_s) {
+        if (s.session && s.clock_s + 1e-9 >= s.next_publish_s) {
           s.next_publish_s = s.clock_s + 1.0 / s.config.publish_rate_hz;
           protocol::TeamState msg;
           msg.time_s = s.clock_s;
+          for (const auto& slot : s.slots) msg.stamp_s = std::max(msg.stamp_s, slot.stamp_s);
           msg.barycenter = step.p_bar;
           msg.migration_point = step.p_c;
           msg.user_force_n = step.user_force_n;

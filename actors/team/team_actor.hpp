@@ -14,7 +14,7 @@ struct TeamActorConfig {
   Eigen::Vector3d goal = Eigen::Vector3d::Zero();
   std::size_t drones = 3;
   std::vector<std::string> drone_ids;
-  double publish_rate_hz = 20.0;   ///< TeamState frames to the session
+  double publish_rate_hz = 50.0;   ///< TeamState frames to the session (every tick at 50 Hz)
   double voxel_refresh_s = 0.25;   ///< how often the local copy of the map near the team is renewed
   double voxel_radius_m = 6.0;     ///< its radius around the barycentre
   /// Drones silent for longer than this are lost [s]: the team goes on without them.

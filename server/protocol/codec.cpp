@@ -170,7 +170,7 @@ Frame encode_team_state(const TeamState& m) {
   const auto drone_vec = b.CreateVector(drones);
   const auto commanded_vec = b.CreateVectorOfStructs(commanded);
   const fb::Vec3 bar = vec3(m.barycenter), pc = vec3(m.migration_point), f = vec3(m.user_force_n);
-  return finish(b, fb::Message::TeamState, fb::CreateTeamState(b, m.time_s, &bar, &pc, &f, drone_vec, commanded_vec));
+  return finish(b, fb::Message::TeamState, fb::CreateTeamState(b, m.time_s, m.stamp_s, &bar, &pc, &f, drone_vec, commanded_vec));
 }
 
 Frame encode_snapshot(std::uint64_t version, double resolution_m, const std::vector<map::VoxelKey>& voxels) {

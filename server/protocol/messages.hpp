@@ -109,6 +109,7 @@ struct DroneState {
 
 struct TeamState {
   double time_s = 0.0;
+  double stamp_s = 0.0;  ///< monotonic clock of the newest drone state used [s]
   Eigen::Vector3d barycenter = Eigen::Vector3d::Zero();
   Eigen::Vector3d migration_point = Eigen::Vector3d::Zero();
   Eigen::Vector3d user_force_n = Eigen::Vector3d::Zero();

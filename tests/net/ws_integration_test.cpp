@@ -262,8 +262,8 @@ TEST_CASE("a stalled client does not slow another") {
   const auto start = std::chrono::steady_clock::now();
   while (std::chrono::steady_clock::now() - start < 3s)
     if (await(reader, fb::Message::TeamState, buf, 200ms) != nullptr) ++states;
-  // TeamState is published at 20 Hz: the reader gets it at full rate while the other stalls.
-  CHECK(states >= 50);
+  // TeamState is published at 50 Hz: the reader gets it at full rate while the other stalls.
+  CHECK(states >= 120);
   CHECK_FALSE(reader.closed());
 }
 

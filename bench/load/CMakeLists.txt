@@ -1,0 +1,7 @@
+# flockxr-load: fan-out and latency of the server with headless clients on loopback.
+find_package(CLI11 REQUIRED)
+add_executable(flockxr-load load_bench.cpp)
+target_compile_definitions(flockxr-load PRIVATE
+  FLOCKXR_DEFAULT_SCENARIO="${PROJECT_SOURCE_DIR}/deploy/scenarios/paper.yaml")
+target_link_libraries(flockxr-load PRIVATE flockxr_embedded flockxr_net flockxr_ws_client flockxr_wire_generated
+  CLI11::CLI11 flockxr::options)

@@ -132,8 +132,10 @@ caf::behavior connection_actor(caf::event_based_actor* self, std::weak_ptr<Conne
                 if (found == shared->sessions.end())
                   return refuse(protocol::ErrorCode::kUnauthorized, "no session named '" + m.session + "'");
                 const caf::actor target = found->second;
+                // await, not then: later frames of this client wait until the join is answered,
+                // so a take_control sent right after the hello is never refused as "not joined".
                 self->request(target, std::chrono::seconds(5), actors::join_atom::value, caf::actor_cast<caf::actor>(self), m)
-                    .then(
+                    .await(
                         [=](session::MemberId id) {
                           *member = id;
                           if (id != 0) *joined = target;

@@ -252,6 +252,19 @@ TEST_CASE("two operators and a spectator: a handover, and the holder disconnecti
   CHECK(await_status(watcher, [&](auto* s) { return !s->has_holder(); }));
 }
 
+TEST_CASE("frames sent right after the hello wait for the join instead of being refused") {
+  Stack stack;
+  client::WsClient c;
+  REQUIRE(c.connect("127.0.0.1", stack.port) == "");
+  c.send(hello(session::Role::kOperator, "op"));
+  c.send(protocol::TakeControl{protocol::ControlAction::kAcquire, 0, 0});  // no wait for the welcome
+  std::vector<std::uint8_t> buf;
+  const auto* w = await(c, fb::Message::Welcome, buf);
+  REQUIRE(w != nullptr);
+  const auto me = w->message_as_Welcome()->member_id();
+  CHECK(await_status(c, [&](auto* s) { return s->has_holder() && s->holder() == me; }));
+}
+
 TEST_CASE("a stalled client does not slow another") {
   Stack stack;
   client::WsClient stalled, reader;

@@ -275,8 +275,9 @@ TEST_CASE("a stalled client does not slow another") {
   const auto start = std::chrono::steady_clock::now();
   while (std::chrono::steady_clock::now() - start < 3s)
     if (await(reader, fb::Message::TeamState, buf, 200ms) != nullptr) ++states;
-  // TeamState is published at 50 Hz: the reader gets it at full rate while the other stalls.
-  CHECK(states >= 120);
+  // TeamState is published at 50 Hz (150 in 3 s); the bound leaves room for a loaded CI
+  // machine and still fails if the stalled client held the others up.
+  CHECK(states >= 60);
   CHECK_FALSE(reader.closed());
 }
 

@@ -68,3 +68,7 @@ set_tests_properties("net: flockxr-client drives flockxr-server's team to the go
 add_executable(flockxr_frame_queue_tests net/frame_queue_test.cpp)
 target_link_libraries(flockxr_frame_queue_tests PRIVATE flockxr_net flockxr_doctest_main flockxr::options)
 doctest_discover_tests(flockxr_frame_queue_tests TEST_PREFIX "net: ")
+
+add_executable(flockxr_core_actor_tests session/core_actors_test.cpp)
+target_link_libraries(flockxr_core_actor_tests PRIVATE flockxr::actors flockxr_wire_generated flockxr::options)
+add_test(NAME "actors: map deltas and the team loop on the test coordinator" COMMAND flockxr_core_actor_tests)

@@ -1,0 +1,116 @@
+// Actor-level tests of the map and team actors on CAF's deterministic test coordinator:
+// timers fire only when the test triggers them.
+#define CAF_SUITE core_actors
+#include "map/map_actor.hpp"
+#include "team/team_actor.hpp"
+
+#include <caf/test/unit_test_impl.hpp>
+#define FAIL(msg) CAF_FAIL(msg)
+#include <caf/test/dsl.hpp>
+
+#include "flockxr_generated.h"
+
+#include <memory>
+#include <vector>
+
+using namespace flockxr;
+using namespace flockxr::actors;
+namespace fb = flockxr::wire;
+
+namespace {
+
+struct Frames {
+  std::vector<protocol::Frame> all;
+  std::vector<const fb::Envelope*> of(fb::Message type) const {
+    std::vector<const fb::Envelope*> out;
+    for (const auto& f : all)
+      if (fb::GetEnvelope(f->data())->message_type() == type) out.push_back(fb::GetEnvelope(f->data()));
+    return out;
+  }
+};
+
+caf::behavior frame_sink(caf::event_based_actor*, std::shared_ptr<Frames> frames) {
+  return {[=](frame_atom, const protocol::Frame& f) { frames->all.push_back(f); }};
+}
+
+/// A planner that answers every request with "no plan" (the team keeps its reference).
+caf::behavior no_planner(caf::event_based_actor*) {
+  return {[](plan_atom, const planner::PlanRequest&) -> Plan { return std::make_shared<planner::PlanResult>(); }};
+}
+
+struct fixture : test_coordinator_fixture<> {
+  std::shared_ptr<Frames> frames = std::make_shared<Frames>();
+  caf::actor sink = sys.spawn(frame_sink, frames);
+};
+
+Cloud wall_cloud() {
+  auto points = std::make_shared<std::vector<Eigen::Vector3f>>();
+  for (float y = -1.0f; y <= 1.0f; y += 0.1f)
+    for (float z = -0.5f; z <= 0.5f; z += 0.1f) points->emplace_back(2.0f, y, z);
+  return points;
+}
+
+}  // namespace
+
+CAF_TEST_FIXTURE_SCOPE(core_actor_tests, fixture)
+
+CAF_TEST(the map publishes a delta of what changed once per period to its subscribers) {
+  auto map = sys.spawn(map_actor, MapActorConfig{{}, 0.2});
+  sched.run();
+  self->send(map, subscribe_atom::value, sink);
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translate(Eigen::Vector3d(0.1, 0.1, 1.1));
+  self->send(map, cloud_atom::value, wall_cloud(), T);
+  sched.run();
+  CAF_CHECK(frames->all.empty());  // nothing before the period
+  sched.trigger_timeout();
+  sched.run();
+  const auto deltas = frames->of(fb::Message::OccupancyDelta);
+  CAF_REQUIRE_EQUAL(deltas.size(), 1u);
+  CAF_CHECK_GREATER(deltas[0]->message_as_OccupancyDelta()->added()->size(), 10u);
+  CAF_CHECK_EQUAL(deltas[0]->message_as_OccupancyDelta()->from_version(), 0u);
+  // No change, no frame.
+  sched.trigger_timeout();
+  sched.run();
+  CAF_CHECK_EQUAL(frames->of(fb::Message::OccupancyDelta).size(), 1u);
+  anon_send_exit(map, caf::exit_reason::user_shutdown);
+  sched.run();
+}
+
+CAF_TEST(the team loop turns a user_target into a pull toward it and commands every drone) {
+  auto planner = sys.spawn(no_planner);
+  auto map = sys.spawn(map_actor, MapActorConfig{{}, 0.2});
+  TeamActorConfig config;
+  config.drones = 2;
+  auto team = sys.spawn(team_actor, config, planner, map);
+  sched.run();
+  self->send(team, subscribe_atom::value, sink);
+  sim::DroneState a, b;
+  a.p = Eigen::Vector3d(0.75, 0, 1);
+  b.p = Eigen::Vector3d(-0.75, 0, 1);
+  self->send(team, odom_atom::value, std::size_t{0}, a, 0.0);
+  self->send(team, odom_atom::value, std::size_t{1}, b, 0.0);
+  self->send(team, marker_atom::value, std::optional<team::Marker>{team::Marker{Eigen::Vector3d(0, 2, 1), Eigen::Vector3d::Zero()}});
+  sched.run();
+  // Fire timeouts until the team has ticked (the map's period may come first).
+  for (int i = 0; i < 4 && frames->of(fb::Message::TeamState).empty(); ++i) {
+    sched.trigger_timeout();
+    sched.run();
+  }
+  const auto states = frames->of(fb::Message::TeamState);
+  CAF_REQUIRE(!states.empty());
+  const auto* t = states.back()->message_as_TeamState();
+  CAF_CHECK_GREATER(t->user_force()->y(), 1.0);  // toward the marker at +y
+  CAF_CHECK_EQUAL(t->drones()->size(), 2u);
+  CAF_CHECK_EQUAL(t->commanded()->size(), 2u);
+  // The commands went to the drones' senders (here, the test's actor).
+  std::size_t commands = 0;
+  while (self->mailbox().size() > 0) {
+    self->receive([&](command_atom, const sim::DroneCommand&) { ++commands; }, [](caf::message&) {});
+  }
+  CAF_CHECK_GREATER_OR_EQUAL(commands, 2u);
+  for (auto& a_ : {team, map, planner}) anon_send_exit(a_, caf::exit_reason::user_shutdown);
+  sched.run();
+}
+
+CAF_TEST_FIXTURE_SCOPE_END()

@@ -21,7 +21,9 @@ std::string subject_alt_names(const std::string& names) {
   while (std::getline(in, name, ',')) {
     if (name.empty()) continue;
     const bool ip = name.find_first_not_of("0123456789.:") == std::string::npos;
-    out += (out.empty() ? "" : ",") + std::string(ip ? "IP:" : "DNS:") + name;
+    if (!out.empty()) out += ',';
+    out += ip ? "IP:" : "DNS:";
+    out += name;
   }
   return out;
 }

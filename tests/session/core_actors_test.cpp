@@ -2,6 +2,7 @@
 // timers fire only when the test triggers them.
 #define CAF_SUITE core_actors
 #include "map/map_actor.hpp"
+#include "planner/planner_actor.hpp"
 #include "team/team_actor.hpp"
 
 #include <caf/test/unit_test_impl.hpp>
@@ -10,6 +11,8 @@
 
 #include "flockxr_generated.h"
 
+#include <cmath>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -110,6 +113,39 @@ CAF_TEST(the team loop turns a user_target into a pull toward it and commands ev
   }
   CAF_CHECK_GREATER_OR_EQUAL(commands, 2u);
   for (auto& a_ : {team, map, planner}) anon_send_exit(a_, caf::exit_reason::user_shutdown);
+  sched.run();
+}
+
+CAF_TEST(the planner asks the map for its window and answers with a plan around the wall) {
+  auto map = sys.spawn(map_actor, MapActorConfig{{}, 0.2});
+  planner::PlannerConfig config;
+  config.z_min_m = 0.8;  // the band the one cloud observed
+  config.z_max_m = 1.4;
+  auto planner = sys.spawn(planner_actor, config, map);
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translate(Eigen::Vector3d(0.1, 0.1, 1.1));
+  self->send(map, cloud_atom::value, wall_cloud(), T);
+  sched.run();
+  planner::PlanRequest request;
+  request.start.p = Eigen::Vector3d(0.1, 0.1, 1.1);
+  request.final_goal = Eigen::Vector3d(4.0, 0.1, 1.1);
+  self->send(planner, plan_atom::value, request);
+  sched.run();
+  Plan plan;
+  self->receive([&](const Plan& p) { plan = p; },
+                caf::after(std::chrono::seconds(0)) >> [] { CAF_FAIL("the planner did not answer"); });
+  CAF_REQUIRE(plan != nullptr);
+  CAF_CHECK(plan->has_trajectory());
+  double widest = 0.0;
+  for (const auto& s : plan->trajectory.sample(0.05)) widest = std::max(widest, std::abs(s.p.y() - 0.1));
+  CAF_CHECK_GREATER(widest, 1.0);  // round the 2 m wide wall at x = 2.1
+  // A request with a non-finite start is answered with the reason, without asking the map.
+  request.start.p.x() = std::numeric_limits<double>::quiet_NaN();
+  self->send(planner, plan_atom::value, request);
+  sched.run();
+  self->receive([&](const Plan& p) { CAF_CHECK(!p->reason.empty()); },
+                caf::after(std::chrono::seconds(0)) >> [] { CAF_FAIL("no answer to a bad request"); });
+  for (auto& a : {planner, map}) anon_send_exit(a, caf::exit_reason::user_shutdown);
   sched.run();
 }
 

@@ -37,7 +37,7 @@ doctest_discover_tests(flockxr_protocol_tests TEST_PREFIX "protocol: ")
 
 # Actor-level tests on CAF's test coordinator (CAF's own runner: one ctest entry).
 add_executable(flockxr_session_actor_tests session/session_actor_test.cpp)
-target_link_libraries(flockxr_session_actor_tests PRIVATE flockxr::actors flockxr_wire_generated flockxr::options)
+target_link_libraries(flockxr_session_actor_tests PRIVATE flockxr::actors flockxr_wire_generated flockxr_test_support flockxr::options)
 add_test(NAME "actors: session (lease, roles, refusals) on the test coordinator" COMMAND flockxr_session_actor_tests)
 
 # The actor pipeline under the real scheduler (about 5-12 s).
@@ -70,5 +70,5 @@ target_link_libraries(flockxr_frame_queue_tests PRIVATE flockxr_net flockxr_doct
 doctest_discover_tests(flockxr_frame_queue_tests TEST_PREFIX "net: ")
 
 add_executable(flockxr_core_actor_tests session/core_actors_test.cpp)
-target_link_libraries(flockxr_core_actor_tests PRIVATE flockxr::actors flockxr_wire_generated flockxr::options)
+target_link_libraries(flockxr_core_actor_tests PRIVATE flockxr::actors flockxr_wire_generated flockxr_test_support flockxr::options)
 add_test(NAME "actors: map deltas and the team loop on the test coordinator" COMMAND flockxr_core_actor_tests)

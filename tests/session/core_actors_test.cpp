@@ -10,6 +10,7 @@
 #include <caf/test/dsl.hpp>
 
 #include "flockxr_generated.h"
+#include "support/frames.hpp"
 
 #include <cmath>
 #include <limits>
@@ -24,12 +25,7 @@ namespace {
 
 struct Frames {
   std::vector<protocol::Frame> all;
-  std::vector<const fb::Envelope*> of(fb::Message type) const {
-    std::vector<const fb::Envelope*> out;
-    for (const auto& f : all)
-      if (fb::GetEnvelope(f->data())->message_type() == type) out.push_back(fb::GetEnvelope(f->data()));
-    return out;
-  }
+  std::vector<const fb::Envelope*> of(fb::Message type) const { return test::envelopes_of(all, type); }
 };
 
 caf::behavior frame_sink(caf::event_based_actor*, std::shared_ptr<Frames> frames) {

@@ -7,6 +7,7 @@
 #include <caf/test/dsl.hpp>
 
 #include "flockxr_generated.h"
+#include "support/frames.hpp"
 
 #include <memory>
 #include <vector>
@@ -23,12 +24,7 @@ struct Inbox {
   std::vector<std::optional<team::Marker>> markers;
   std::vector<Eigen::Vector3d> goals;
 
-  std::vector<const fb::Envelope*> of(fb::Message type) const {
-    std::vector<const fb::Envelope*> out;
-    for (const auto& f : frames)
-      if (fb::GetEnvelope(f->data())->message_type() == type) out.push_back(fb::GetEnvelope(f->data()));
-    return out;
-  }
+  std::vector<const fb::Envelope*> of(fb::Message type) const { return test::envelopes_of(frames, type); }
 };
 
 caf::behavior recorder(caf::event_based_actor*, std::shared_ptr<Inbox> inbox) {

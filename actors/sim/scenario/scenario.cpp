@@ -24,38 +24,28 @@ void read_world(Section s, World& world) {
   s.read("floor", floor);
   std::vector<Box> boxes;
   std::vector<Cylinder> cylinders;
-  if (const auto list = s.get("boxes")) {
-    if (!list.IsSequence()) s.fail("boxes", "expected a list");
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      Section b(list[i], s.child("boxes[" + std::to_string(i) + "]"));
-      Box box;
-      b.require("min");
-      b.require("max");
-      b.read("min", box.min);
-      b.read("max", box.max);
-      if ((box.max.array() <= box.min.array()).any()) b.fail("max", "must exceed min on every axis");
-      b.finish();
-      boxes.push_back(box);
-    }
-  }
-  if (const auto list = s.get("cylinders")) {
-    if (!list.IsSequence()) s.fail("cylinders", "expected a list");
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      Section c(list[i], s.child("cylinders[" + std::to_string(i) + "]"));
-      Cylinder cyl;
-      c.require("center");
-      c.require("radius_m");
-      c.read("center", cyl.center_xy);
-      c.read("radius_m", cyl.radius_m);
-      c.read("z_min_m", cyl.z_min_m);
-      cyl.z_max_m = 3.0;
-      c.read("z_max_m", cyl.z_max_m);
-      require_positive(c, "radius_m", cyl.radius_m);
-      if (!(cyl.z_max_m > cyl.z_min_m)) c.fail("z_max_m", "must exceed z_min_m");
-      c.finish();
-      cylinders.push_back(cyl);
-    }
-  }
+  s.for_each("boxes", [&](Section& b) {
+    Box box;
+    b.require("min");
+    b.require("max");
+    b.read("min", box.min);
+    b.read("max", box.max);
+    if ((box.max.array() <= box.min.array()).any()) b.fail("max", "must exceed min on every axis");
+    boxes.push_back(box);
+  });
+  s.for_each("cylinders", [&](Section& c) {
+    Cylinder cyl;
+    c.require("center");
+    c.require("radius_m");
+    c.read("center", cyl.center_xy);
+    c.read("radius_m", cyl.radius_m);
+    c.read("z_min_m", cyl.z_min_m);
+    cyl.z_max_m = 3.0;
+    c.read("z_max_m", cyl.z_max_m);
+    require_positive(c, "radius_m", cyl.radius_m);
+    if (!(cyl.z_max_m > cyl.z_min_m)) c.fail("z_max_m", "must exceed z_min_m");
+    cylinders.push_back(cyl);
+  });
   s.finish();
   world = World(std::move(boxes), std::move(cylinders), floor);
 }
@@ -224,33 +214,28 @@ void read_operator(Section s, OperatorScript& c) {
   s.read("start_delay_s", c.start_delay_s);
   s.read("leash_m", c.leash_m);
   require_positive(s, "leash_m", c.leash_m);
-  if (const auto list = s.get("steps")) {
-    if (!list.IsSequence()) s.fail("steps", "expected a list");
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      Section w(list[i], s.child("steps[" + std::to_string(i) + "]"));
-      OperatorStep step;
-      std::string kind = "waypoint";
-      w.read("kind", kind);
-      if (kind == "waypoint") {
-        step.kind = OperatorStep::Kind::kWaypoint;
-        w.require("p");
-      } else if (kind == "follow_plan") {
-        step.kind = OperatorStep::Kind::kFollowPlan;
-      } else {
-        w.fail("kind", "expected waypoint or follow_plan");
-      }
-      w.read("p", step.p);
-      w.read("speed_mps", step.speed_mps);
-      w.read("hold_s", step.hold_s);
-      w.read("lead_m", step.lead_m);
-      w.read("duration_s", step.duration_s);
-      require_positive(w, "speed_mps", step.speed_mps);
-      require_positive(w, "lead_m", step.lead_m);
-      require_positive(w, "duration_s", step.duration_s);
-      w.finish();
-      c.steps.push_back(step);
+  s.for_each("steps", [&](Section& w) {
+    OperatorStep step;
+    std::string kind = "waypoint";
+    w.read("kind", kind);
+    if (kind == "waypoint") {
+      step.kind = OperatorStep::Kind::kWaypoint;
+      w.require("p");
+    } else if (kind == "follow_plan") {
+      step.kind = OperatorStep::Kind::kFollowPlan;
+    } else {
+      w.fail("kind", "expected waypoint or follow_plan");
     }
-  }
+    w.read("p", step.p);
+    w.read("speed_mps", step.speed_mps);
+    w.read("hold_s", step.hold_s);
+    w.read("lead_m", step.lead_m);
+    w.read("duration_s", step.duration_s);
+    require_positive(w, "speed_mps", step.speed_mps);
+    require_positive(w, "lead_m", step.lead_m);
+    require_positive(w, "duration_s", step.duration_s);
+    c.steps.push_back(step);
+  });
   s.finish();
 }
 

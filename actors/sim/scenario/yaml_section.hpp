@@ -90,6 +90,19 @@ class Section {
     const YAML::Node& map = node_;  // const lookup: never inserts the key
     return map[key];
   }
+  /// Calls f(Section) for each element of the list at `key` (absent: nothing); anything but
+  /// a list is an error.
+  template <typename F>
+  void for_each(const std::string& key, F&& f) {
+    const auto list = get(key);
+    if (!list) return;
+    if (!list.IsSequence()) fail(key, "expected a list");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      Section item(list[i], child(key + "[" + std::to_string(i) + "]"));
+      f(item);
+      item.finish();
+    }
+  }
   /// Every key present was read.
   void finish() const {
     if (!node_ || !node_.IsMap()) return;

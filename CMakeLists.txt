@@ -3,7 +3,8 @@ project(flockxr VERSION 0.1.0 LANGUAGES CXX)
 
 option(FLOCKXR_BUILD_TESTS "Build the doctest unit tests and register them with ctest" ON)
 option(FLOCKXR_BUILD_BENCH "Build flockxr-bench (Google Benchmark)" ON)
-option(FLOCKXR_BUILD_BROWSER_TESTS "Register the headless-Chromium browser tests" ON)
+option(FLOCKXR_BUILD_WEB "Build the WebXR client (npm packages installed by scripts/install-deps.sh)" ON)
+option(FLOCKXR_BUILD_BROWSER_TESTS "Register the headless-Chromium browser tests (needs FLOCKXR_BUILD_WEB)" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -18,6 +19,7 @@ include(cmake/FlockxrOptions.cmake)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(octomap REQUIRED)
+find_package(FlatBuffers REQUIRED CONFIG)
 
 if(FLOCKXR_BUILD_TESTS)
   enable_testing()
@@ -25,6 +27,11 @@ if(FLOCKXR_BUILD_TESTS)
   include(doctest)
 endif()
 
+# Where the built web client lands; flockxr-server serves it from there by default.
+set(FLOCKXR_WEB_DIST ${PROJECT_BINARY_DIR}/webxr/dist)
+if(FLOCKXR_BUILD_WEB)
+  add_subdirectory(webxr)
+endif()
 add_subdirectory(actors)
 add_subdirectory(server)
 add_subdirectory(clients)

@@ -30,7 +30,7 @@ target_link_libraries(flockxr_embedded PUBLIC flockxr::actors PRIVATE flockxr::o
 # HTTP + WebSocket with Boost.Beast (headers only; kept in one translation unit).
 find_package(Boost 1.81 REQUIRED)
 find_package(OpenSSL REQUIRED)
-add_library(flockxr_net net/ws_server.cpp net/frame_queue.cpp net/tls_context.cpp)
+add_library(flockxr_net net/ws_server.cpp net/frame_queue.cpp net/tls_context.cpp net/http_routes.cpp)
 target_include_directories(flockxr_net PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(flockxr_net PUBLIC flockxr::actors Boost::headers OpenSSL::SSL OpenSSL::Crypto PRIVATE flockxr::options)
 
@@ -43,5 +43,6 @@ target_link_libraries(flockxr_server_config PUBLIC flockxr_net flockxr::scenario
 find_package(CLI11 REQUIRED)
 add_executable(flockxr-server main.cpp)
 target_compile_definitions(flockxr-server PRIVATE
-  FLOCKXR_DEFAULT_SCENARIO="${PROJECT_SOURCE_DIR}/deploy/scenarios/paper.yaml")
+  FLOCKXR_DEFAULT_SCENARIO="${PROJECT_SOURCE_DIR}/deploy/scenarios/paper.yaml"
+  FLOCKXR_DEFAULT_WEB_ROOT="${FLOCKXR_WEB_DIST}")
 target_link_libraries(flockxr-server PRIVATE flockxr_embedded flockxr_net flockxr_server_config CLI11::CLI11 flockxr::options)

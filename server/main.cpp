@@ -27,7 +27,7 @@ void on_signal(int) { g_stop = true; }
 int main(int argc, char** argv) {
   using namespace flockxr;
   CLI::App app{"FlockXR server: shared control of simulated drone teams over WebSocket."};
-  std::string config_path, scenario_path = FLOCKXR_DEFAULT_SCENARIO, address;
+  std::string config_path, scenario_path = FLOCKXR_DEFAULT_SCENARIO, address, web_root;
   int port = -1;
   double run_for_s = 0.0;
   bool self_signed = false;
@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--address", address, "Address to listen on (overrides the configuration)");
   app.add_option("--port", port, "Port, 0 for any free one (overrides the configuration)")->check(CLI::Range(0, 65535));
+  app.add_option("--web-root", web_root, "The built web client to serve (default: the configuration's web.root, else the build's)");
   app.add_option("--run-for", run_for_s, "Stop after this many seconds (0: until SIGINT or SIGTERM)");
   CLI11_PARSE(app, argc, argv);
 
@@ -48,6 +49,8 @@ int main(int argc, char** argv) {
   server::ServerConfig& config = *loaded.config;
   if (!address.empty()) config.net.address = address;
   if (port >= 0) config.net.port = static_cast<unsigned short>(port);
+  if (!web_root.empty()) config.net.web_root = web_root;
+  if (config.net.web_root.empty()) config.net.web_root = FLOCKXR_DEFAULT_WEB_ROOT;
   if (self_signed) {
     config.net.tls.enabled = true;
     config.net.tls.self_signed = true;

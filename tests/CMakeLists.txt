@@ -65,10 +65,19 @@ add_test(NAME "net: flockxr-client drives flockxr-server's team to the goal"
                  $<TARGET_FILE:flockxr-client> ${PROJECT_SOURCE_DIR}/deploy/scenarios/paper.yaml)
 set_tests_properties("net: flockxr-client drives flockxr-server's team to the goal" PROPERTIES TIMEOUT 150)
 
-add_executable(flockxr_frame_queue_tests net/frame_queue_test.cpp)
-target_link_libraries(flockxr_frame_queue_tests PRIVATE flockxr_net flockxr_doctest_main flockxr::options)
-doctest_discover_tests(flockxr_frame_queue_tests TEST_PREFIX "net: ")
+add_executable(flockxr_net_core_tests net/frame_queue_test.cpp net/http_routes_test.cpp)
+target_link_libraries(flockxr_net_core_tests PRIVATE flockxr_net flockxr_doctest_main flockxr::options)
+doctest_discover_tests(flockxr_net_core_tests TEST_PREFIX "net: ")
 
 add_executable(flockxr_core_actor_tests session/core_actors_test.cpp)
 target_link_libraries(flockxr_core_actor_tests PRIVATE flockxr::actors flockxr_wire_generated flockxr_test_support flockxr::options)
 add_test(NAME "actors: map deltas and the team loop on the test coordinator" COMMAND flockxr_core_actor_tests)
+
+# Browser end to end: the real server and Debian's Chromium, headless, driven by playwright-core.
+if(FLOCKXR_BUILD_BROWSER_TESTS AND FLOCKXR_BUILD_WEB)
+  foreach(name page_loads desktop_drag shared_session xr_drag)
+    add_test(NAME "browser: ${name}" COMMAND ${FLOCKXR_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/browser/${name}.test.mjs)
+    set_tests_properties("browser: ${name}" PROPERTIES TIMEOUT 180
+      ENVIRONMENT "FLOCKXR_SERVER=$<TARGET_FILE:flockxr-server>;FLOCKXR_ARTIFACTS=${PROJECT_BINARY_DIR}/test-artifacts")
+  endforeach()
+endif()

@@ -12,6 +12,9 @@ struct Member {
   caf::actor handle;
   session::Role role;
   std::string name;
+  protocol::MemberPose pose;
+  /// Until its map snapshot arrives a member gets no deltas: the snapshot holds them.
+  bool awaiting_snapshot = false;
 };
 
 struct SessionState {
@@ -21,6 +24,11 @@ struct SessionState {
   std::map<session::MemberId, Member> members;
   session::MemberId next_id = 1;
   std::chrono::steady_clock::time_point start;
+  /// The goal frame a joining member gets (the last one set, or the configured one).
+  protocol::Frame goal;
+  /// Members changed since the last Members frame, and whether one is already scheduled.
+  bool members_dirty = false;
+  bool members_scheduled = false;
 
   SessionState(SessionConfig c, caf::actor t) : config(std::move(c)), team(std::move(t)), lease(config.lease_stale_after_s) {}
 };
@@ -34,7 +42,9 @@ void send_error(caf::event_based_actor* self, const caf::actor& to, protocol::Er
 }
 
 void broadcast(caf::event_based_actor* self, const SessionState& s, const protocol::Frame& frame) {
-  for (const auto& [id, m] : s.members) self->send(m.handle, frame_atom::value, frame);
+  const bool delta = protocol::server_message_of(frame) == protocol::ServerMessage::kDelta;
+  for (const auto& [id, m] : s.members)
+    if (!(delta && m.awaiting_snapshot)) self->send(m.handle, frame_atom::value, frame);
 }
 
 void broadcast_status(caf::event_based_actor* self, const SessionState& s) {
@@ -43,6 +53,22 @@ void broadcast_status(caf::event_based_actor* self, const SessionState& s) {
   if (status.holder)
     if (const auto it = s.members.find(*status.holder); it != s.members.end()) holder_name = it->second.name;
   broadcast(self, s, protocol::encode_control_status({status, holder_name}));
+}
+
+/// Marks the member list changed; one Members frame goes out within members_period_s.
+void members_changed(caf::event_based_actor* self, SessionState& s) {
+  s.members_dirty = true;
+  if (s.members_scheduled) return;
+  s.members_scheduled = true;
+  self->delayed_send(self, std::chrono::milliseconds(static_cast<long>(s.config.members_period_s * 1000.0)), members_atom::value);
+}
+
+void broadcast_members(caf::event_based_actor* self, SessionState& s) {
+  std::vector<protocol::MemberInfo> list;
+  list.reserve(s.members.size());
+  for (const auto& [id, m] : s.members) list.push_back({id, m.name, m.role, m.pose});
+  broadcast(self, s, protocol::encode_members(list));
+  s.members_dirty = false;
 }
 
 /// Tells the team to hold when nobody controls it any more.
@@ -94,6 +120,7 @@ bool admit_command(caf::event_based_actor* self, const SessionState& s, session:
 caf::behavior session_actor(caf::event_based_actor* self, SessionConfig config, caf::actor team, caf::actor map) {
   auto state = std::make_shared<SessionState>(std::move(config), std::move(team));
   state->start = self->clock().now();
+  if (state->config.goal) state->goal = protocol::encode_final_goal({0, *state->config.goal});
   if (state->config.status_period_s > 0.0)
     self->delayed_send(self, period(state->config), tick_atom::value);
 
@@ -117,19 +144,27 @@ caf::behavior session_actor(caf::event_based_actor* self, SessionConfig config, 
           return 0;
         }
         const session::MemberId id = s.next_id++;
-        s.members[id] = Member{member, hello.role, hello.name.empty() ? "member " + std::to_string(id) : hello.name};
+        s.members[id] = Member{member, hello.role, hello.name.empty() ? "member " + std::to_string(id) : hello.name, {},
+                               static_cast<bool>(map)};
         self->send(member, frame_atom::value,
                    protocol::encode_welcome({s.config.name, hello.role, id, seconds_since(self, s)}));
+        if (s.goal) self->send(member, frame_atom::value, s.goal);
+        members_changed(self, s);
+        // The map sends its deltas and this answer in order: deltas before it are in the snapshot.
         if (map)
-          self->request(map, caf::infinite, snapshot_atom::value)
-              .then([=](const protocol::Frame& snapshot) { self->send(member, frame_atom::value, snapshot); });
+          self->request(map, caf::infinite, snapshot_atom::value).then([=](const protocol::Frame& snapshot) {
+            const auto joined = state->members.find(id);
+            if (joined == state->members.end()) return;
+            joined->second.awaiting_snapshot = false;
+            self->send(member, frame_atom::value, snapshot);
+          });
         broadcast_status(self, s);
         return id;
       },
       [=](leave_atom, session::MemberId id) {
         auto& s = *state;
         const bool freed = s.lease.disconnect(id);
-        s.members.erase(id);
+        if (s.members.erase(id) > 0) members_changed(self, s);
         if (freed) {
           hold_if_free(self, s);
           broadcast_status(self, s);
@@ -167,7 +202,18 @@ caf::behavior session_actor(caf::event_based_actor* self, SessionConfig config, 
       [=](goal_atom, session::MemberId id, const protocol::FinalGoal& m) {
         if (!admit_command(self, *state, id, m.epoch, m.position, "final_goal")) return;
         self->send(state->team, final_atom::value, m.position);
-        broadcast(self, *state, protocol::encode_final_goal(m));
+        state->goal = protocol::encode_final_goal(m);
+        broadcast(self, *state, state->goal);
+      },
+      [=](pose_atom, session::MemberId id, const protocol::MemberPose& pose) {
+        const auto member = state->members.find(id);
+        if (member == state->members.end()) return;
+        member->second.pose = pose;
+        members_changed(self, *state);
+      },
+      [=](members_atom) {
+        state->members_scheduled = false;
+        if (state->members_dirty) broadcast_members(self, *state);
       },
       [=](frame_atom, const protocol::Frame& frame) { broadcast(self, *state, frame); },
       [=](tick_atom) {

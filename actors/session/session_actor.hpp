@@ -19,6 +19,10 @@ struct SessionConfig {
   double status_period_s = 1.0;
   /// Markers and goals outside this box [m] are refused (OutOfGeofence); none: no fence.
   std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>> geofence;
+  /// The final goal G members see on joining until an operator sets another [m].
+  std::optional<Eigen::Vector3d> goal;
+  /// Members frames (who is here, their head poses and markers) at most this often [s].
+  double members_period_s = 0.1;
 };
 
 /// The session actor: members with roles, the control lease, and the gate between the

@@ -75,6 +75,13 @@ ServerConfig parse(const YAML::Node& root_node, const std::filesystem::path& fol
       s.fail("", "enabled needs certificate_file and key_file, or self_signed: true");
     s.finish();
   }
+  {
+    Section s(root.get("web"), "web");
+    std::string web_root;
+    s.read("root", web_root);
+    if (!web_root.empty()) out.net.web_root = std::filesystem::path(web_root).is_relative() ? folder / web_root : std::filesystem::path(web_root);
+    s.finish();
+  }
   double stale = 2.0, status = 1.0;
   {
     Section s(root.get("lease"), "lease");

@@ -30,6 +30,7 @@ EmbeddedSession spawn_embedded_session(caf::actor_system& system, const sim::Sce
   team.drones = sc.drones.size();
   for (const auto& d : sc.drones) team.drone_ids.push_back(d.id);
   s.team = system.spawn(actors::team_actor, team, s.planner, s.map);
+  if (!session_config.goal) session_config.goal = sc.goal;
   s.session = system.spawn(actors::session_actor, std::move(session_config), s.team, s.map);
   caf::anon_send(s.team, actors::subscribe_atom::value, s.session);
   caf::anon_send(s.map, actors::subscribe_atom::value, s.session);

@@ -2,6 +2,7 @@
 
 #include "common/messages.hpp"
 #include "net/frame_queue.hpp"
+#include "net/http_routes.hpp"
 #include "net/tls_context.hpp"
 #include "protocol/codec.hpp"
 
@@ -51,6 +52,7 @@ struct Shared {
   NetConfig config;
   caf::actor_system* system = nullptr;
   std::map<std::string, caf::actor> sessions;
+  WebContent web;
   std::mutex mutex;
   std::set<std::shared_ptr<Connection>> connections;
   std::shared_ptr<asio::ssl::context> tls;
@@ -60,7 +62,8 @@ struct Shared {
 FrameClass class_of(protocol::ServerMessage m) {
   switch (m) {
     case protocol::ServerMessage::kTeamState:
-    case protocol::ServerMessage::kPlan: return FrameClass::kState;
+    case protocol::ServerMessage::kPlan:
+    case protocol::ServerMessage::kMembers: return FrameClass::kState;
     case protocol::ServerMessage::kSnapshot:
     case protocol::ServerMessage::kDelta: return FrameClass::kMap;
     default: return FrameClass::kControl;
@@ -150,7 +153,10 @@ caf::behavior connection_actor(caf::event_based_actor* self, std::weak_ptr<Conne
                 self->send(*joined, actors::control_atom::value, *member, m);
               } else if constexpr (std::is_same_v<T, protocol::UserTarget>) {
                 self->send(*joined, actors::target_atom::value, *member, m);
+              } else if constexpr (std::is_same_v<T, protocol::MemberPose>) {
+                self->send(*joined, actors::pose_atom::value, *member, m);
               } else {
+                static_assert(std::is_same_v<T, protocol::FinalGoal>, "a client message without a route");
                 self->send(*joined, actors::goal_atom::value, *member, m);
               }
             },
@@ -295,17 +301,11 @@ class HttpSession : public std::enable_shared_from_this<HttpSession<Stream>> {
       return;
     }
     if (req.method() != http::verb::get) return respond(http::status::method_not_allowed, "text/plain", "GET only\n", req);
-    if (req.target() == "/healthz") return respond(http::status::ok, "text/plain", "ok\n", req);
-    if (req.target() == "/" || req.target() == "/index.html")
-      return respond(http::status::ok, "text/html",
-                     "<!doctype html><title>FlockXR</title><h1>FlockXR server</h1>"
-                     "<p>The session runs; connect a client to <code>/ws</code> (binary flatbuffers, see "
-                     "docs/PROTOCOL.md). The WebXR client comes with the next issue.</p>\n",
-                     req);
-    respond(http::status::not_found, "text/plain", "not found\n", req);
+    HttpReply reply = route_get(req.target(), shared_->web);
+    respond(static_cast<http::status>(reply.status), reply.content_type, std::move(reply.body), req);
   }
 
-  void respond(http::status status, const char* type, std::string body, const http::request<http::string_body>& req) {
+  void respond(http::status status, const std::string& type, std::string body, const http::request<http::string_body>& req) {
     auto res = std::make_shared<http::response<http::string_body>>(status, req.version());
     res->set(http::field::server, "flockxr-server");
     res->set(http::field::content_type, type);
@@ -356,6 +356,8 @@ WsServer::WsServer(caf::actor_system& system, std::map<std::string, caf::actor> 
   impl_->shared->config = std::move(config);
   impl_->shared->system = &system;
   impl_->shared->sessions = std::move(sessions);
+  impl_->shared->web.root = impl_->shared->config.web_root;
+  for (const auto& [name, actor] : impl_->shared->sessions) impl_->shared->web.sessions.push_back(name);
 }
 
 WsServer::~WsServer() { stop("the server is shutting down"); }

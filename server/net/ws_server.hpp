@@ -5,6 +5,7 @@
 #include <caf/all.hpp>
 
 #include <cstddef>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <string>
@@ -22,9 +23,11 @@ struct NetConfig {
   double rate_burst = 400.0;                      ///< ... and the burst it allows
   std::size_t abuse_limit = 100;                  ///< refusals before the connection is closed
   TlsConfig tls;                                  ///< https and wss instead of http and ws
+  std::filesystem::path web_root;                 ///< the built web client (webxr/dist); empty: a status page
 };
 
-/// HTTP and WebSocket on one port with Boost.Beast: GET /healthz, GET / (a status page),
+/// HTTP and WebSocket on one port with Boost.Beast: GET /healthz, /api/sessions, the web client's
+/// files from `web_root` (see http_routes.hpp),
 /// GET /ws upgraded to the binary flatbuffers protocol. One io thread serialises all network
 /// work; each connection has a connection actor that talks to the session actor. Every
 /// refused frame gets an Error frame with its reason; a client that keeps abusing, or whose

@@ -89,6 +89,26 @@ DecodedFrame decode_message(const fb::Envelope& envelope, const DecodeLimits& li
       if (!std::isfinite(m->client_time_s())) return {refuse(ErrorCode::kInvalidValue, "ping.client_time_s is not finite")};
       return {ClientMessage{Ping{m->nonce(), m->client_time_s()}}};
     }
+    case fb::Message::MemberPose: {
+      const auto* m = envelope.message_as_MemberPose();
+      MemberPose out;
+      if (m->head_position() != nullptr || m->head_orientation() != nullptr) {
+        HeadPose head;
+        if (!read_vec3(m->head_position(), "member_pose.head_position", lim, head.position, error)) return {error};
+        const auto* q = m->head_orientation();
+        if (q == nullptr) return {refuse(ErrorCode::kInvalidValue, "member_pose.head_orientation is missing")};
+        head.orientation = Eigen::Vector4d(q->x(), q->y(), q->z(), q->w());
+        if (!head.orientation.allFinite() || std::abs(head.orientation.norm() - 1.0) > 0.01)
+          return {refuse(ErrorCode::kInvalidValue, "member_pose.head_orientation is not a unit quaternion")};
+        out.head = head;
+      }
+      if (m->marker() != nullptr) {
+        Eigen::Vector3d marker;
+        if (!read_vec3(m->marker(), "member_pose.marker", lim, marker, error)) return {error};
+        out.marker = marker;
+      }
+      return {ClientMessage{out}};
+    }
     case fb::Message::NONE:
       return {refuse(ErrorCode::kBadFrame, "the envelope holds no message")};
     default:
@@ -145,6 +165,7 @@ ServerMessage server_message_of(const Frame& frame) {
     case fb::Message::ControlStatus: return ServerMessage::kControlStatus;
     case fb::Message::Error: return ServerMessage::kError;
     case fb::Message::Pong: return ServerMessage::kPong;
+    case fb::Message::Members: return ServerMessage::kMembers;
     default: return ServerMessage::kOther;
   }
 }
@@ -223,6 +244,41 @@ Frame encode_pong(const Pong& m) {
   return finish(b, fb::Message::Pong, fb::CreatePong(b, m.nonce, m.client_time_s, m.server_time_s));
 }
 
+namespace {
+
+/// The pose fields of a MemberPose or MemberInfo, built before the table starts.
+struct PoseStructs {
+  std::optional<fb::Vec3> head_position, marker;
+  std::optional<fb::Quat> head_orientation;
+  explicit PoseStructs(const MemberPose& p) {
+    if (p.head) {
+      head_position = vec3(p.head->position);
+      const auto& q = p.head->orientation;
+      head_orientation = fb::Quat(static_cast<float>(q.x()), static_cast<float>(q.y()), static_cast<float>(q.z()),
+                                  static_cast<float>(q.w()));
+    }
+    if (p.marker) marker = vec3(*p.marker);
+  }
+  template <typename T>
+  static const T* ptr(const std::optional<T>& v) { return v ? &*v : nullptr; }
+};
+
+}  // namespace
+
+Frame encode_members(const std::vector<MemberInfo>& members) {
+  flatbuffers::FlatBufferBuilder b(64 + 96 * members.size());
+  std::vector<flatbuffers::Offset<fb::MemberInfo>> infos;
+  infos.reserve(members.size());
+  for (const auto& m : members) {
+    const auto name = b.CreateString(m.name);
+    const PoseStructs pose(m.pose);
+    infos.push_back(fb::CreateMemberInfo(b, m.member_id, name, static_cast<fb::Role>(m.role), PoseStructs::ptr(pose.head_position),
+                                         PoseStructs::ptr(pose.head_orientation), PoseStructs::ptr(pose.marker)));
+  }
+  const auto list = b.CreateVector(infos);
+  return finish(b, fb::Message::Members, fb::CreateMembers(b, list));
+}
+
 Frame encode_client(const ClientMessage& message) {
   flatbuffers::FlatBufferBuilder b(128);
   return std::visit(
@@ -241,6 +297,11 @@ Frame encode_client(const ClientMessage& message) {
         } else if constexpr (std::is_same_v<T, FinalGoal>) {
           const fb::Vec3 p = vec3(m.position);
           return finish(b, fb::Message::FinalGoal, fb::CreateFinalGoal(b, m.epoch, &p));
+        } else if constexpr (std::is_same_v<T, MemberPose>) {
+          const PoseStructs pose(m);
+          return finish(b, fb::Message::MemberPose,
+                        fb::CreateMemberPose(b, PoseStructs::ptr(pose.head_position), PoseStructs::ptr(pose.head_orientation),
+                                             PoseStructs::ptr(pose.marker)));
         } else {
           return finish(b, fb::Message::Ping, fb::CreatePing(b, m.nonce, m.client_time_s));
         }

@@ -22,7 +22,7 @@ struct DecodeLimits {
 DecodedFrame decode_client_frame(std::span<const std::uint8_t> bytes, const DecodeLimits& limits = {});
 
 /// Which server message a frame holds (for send priorities), from its envelope.
-enum class ServerMessage { kWelcome, kTeamState, kSnapshot, kDelta, kFinalGoal, kPlan, kControlStatus, kError, kPong, kOther };
+enum class ServerMessage { kWelcome, kTeamState, kSnapshot, kDelta, kFinalGoal, kPlan, kControlStatus, kError, kPong, kMembers, kOther };
 ServerMessage server_message_of(const Frame& frame);
 
 // Server -> client encoders: each returns one frame, ready to share.
@@ -35,6 +35,7 @@ Frame encode_control_status(const ControlStatus& message);
 Frame encode_final_goal(const FinalGoal& message);
 Frame encode_error(const ProtocolError& error);
 Frame encode_pong(const Pong& message);
+Frame encode_members(const std::vector<MemberInfo>& members);
 
 // Client -> server encoders, for the headless client and the tests.
 Frame encode_client(const ClientMessage& message);

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -78,7 +79,20 @@ struct Ping {
   double client_time_s = 0.0;
 };
 
-using ClientMessage = std::variant<Hello, TakeControl, UserTarget, FinalGoal, Ping>;
+/// A member's head (headset or camera) pose [m, unit quaternion x y z w] in frame I.
+struct HeadPose {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Vector4d orientation{0.0, 0.0, 0.0, 1.0};
+};
+
+/// member_pose: where a member is and where their marker stands [m], for the others to see.
+/// Never moves the team (any role may send it).
+struct MemberPose {
+  std::optional<HeadPose> head;
+  std::optional<Eigen::Vector3d> marker;
+};
+
+using ClientMessage = std::variant<Hello, TakeControl, UserTarget, FinalGoal, Ping, MemberPose>;
 
 /// Why a frame was refused: the code and a reason a person can read.
 struct ProtocolError {
@@ -134,6 +148,14 @@ struct PlanPath {
 struct ControlStatus {
   session::LeaseStatus lease;
   std::string holder_name;
+};
+
+/// One member as the others see them (Members frames).
+struct MemberInfo {
+  std::uint64_t member_id = 0;
+  std::string name;
+  session::Role role = session::Role::kSpectator;
+  MemberPose pose;
 };
 
 struct Pong {

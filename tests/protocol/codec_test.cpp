@@ -153,3 +153,51 @@ TEST_CASE("server frames carry what was encoded") {
   CHECK_FALSE(status->has_request());
   CHECK(status->holder_name()->str() == "ada");
 }
+
+TEST_CASE("member poses survive a round trip and bad ones are refused") {
+  MemberPose pose;
+  pose.head = HeadPose{Vector3d(0, -2, 1.6), Eigen::Vector4d(0, 0, 0.7071068, 0.7071068)};
+  pose.marker = Vector3d(1, 2, 1);
+  const auto d = decode_client_frame(bytes(encode_client(pose)));
+  REQUIRE(d.ok());
+  const auto& back = std::get<MemberPose>(d.message());
+  REQUIRE(back.head.has_value());
+  CHECK((back.head->position - Vector3d(0, -2, 1.6)).norm() < 1e-6);  // floats on the wire
+  CHECK(back.head->orientation.w() == doctest::Approx(0.7071068));
+  REQUIRE(back.marker.has_value());
+  CHECK(back.marker->isApprox(Vector3d(1, 2, 1)));
+
+  const auto empty = decode_client_frame(bytes(encode_client(MemberPose{})));
+  REQUIRE(empty.ok());
+  CHECK(!std::get<MemberPose>(empty.message()).head.has_value());
+  CHECK(!std::get<MemberPose>(empty.message()).marker.has_value());
+
+  MemberPose skewed;
+  skewed.head = HeadPose{Vector3d(0, 0, 1), Eigen::Vector4d(0, 0, 0, 2)};
+  const auto q = decode_client_frame(bytes(encode_client(skewed)));
+  REQUIRE(!q.ok());
+  CHECK(q.error().code == ErrorCode::kInvalidValue);
+  CHECK(q.error().reason == "member_pose.head_orientation is not a unit quaternion");
+
+  MemberPose far;
+  far.marker = Vector3d(0, std::numeric_limits<double>::quiet_NaN(), 1);
+  const auto nan = decode_client_frame(bytes(encode_client(far)));
+  REQUIRE(!nan.ok());
+  CHECK(nan.error().reason == "member_pose.marker is not finite");
+}
+
+TEST_CASE("a members frame lists every member with what they show") {
+  MemberInfo ada{1, "ada", flockxr::session::Role::kOperator, {}};
+  ada.pose.marker = Vector3d(1, 0, 1);
+  const MemberInfo bob{2, "bob", flockxr::session::Role::kSpectator, {}};
+  const auto frame = encode_members({ada, bob});
+  CHECK(server_message_of(frame) == ServerMessage::kMembers);
+  const auto* members = fb::GetEnvelope(frame->data())->message_as_Members()->members();
+  REQUIRE(members->size() == 2);
+  CHECK(members->Get(0)->name()->str() == "ada");
+  REQUIRE(members->Get(0)->marker() != nullptr);
+  CHECK(members->Get(0)->marker()->x() == 1.0f);
+  CHECK(members->Get(1)->marker() == nullptr);
+  CHECK(members->Get(1)->head_position() == nullptr);
+  CHECK(members->Get(1)->role() == fb::Role::Spectator);
+}

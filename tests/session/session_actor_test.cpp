@@ -2,6 +2,8 @@
 #define CAF_SUITE session_actor
 #include "session/session_actor.hpp"
 
+#include "protocol/codec.hpp"
+
 #include <caf/test/unit_test_impl.hpp>
 #define FAIL(msg) CAF_FAIL(msg)
 #include <caf/test/dsl.hpp>
@@ -189,6 +191,94 @@ CAF_TEST(markers and goals outside the geofence are refused) {
   CAF_REQUIRE_EQUAL(errors.size(), 2u);
   CAF_CHECK_EQUAL(errors[0]->message_as_Error()->code(), fb::ErrorCode::OutOfGeofence);
   CAF_CHECK_EQUAL(errors[1]->message_as_Error()->reason()->str(), "final_goal is outside the session's geofence");
+}
+
+CAF_TEST(members see each other and their markers but a pose never moves the team) {
+  const auto a = join(session::Role::kSpectator, "", "ada");
+  const auto b = join(session::Role::kOperator, "op-secret", "bob");
+  protocol::MemberPose pose;
+  pose.head = protocol::HeadPose{Eigen::Vector3d(0, -2, 1.6), Eigen::Vector4d(0, 0, 0, 1)};
+  pose.marker = Eigen::Vector3d(1.5, 0.5, 1.0);
+  self->send(session, pose_atom::value, a.id, pose);
+  run();
+  const auto lists = b.inbox->of(fb::Message::Members);
+  CAF_REQUIRE(!lists.empty());
+  const auto* members = lists.back()->message_as_Members()->members();
+  CAF_REQUIRE_EQUAL(members->size(), 2u);
+  const fb::MemberInfo* ada = nullptr;
+  for (const auto* m : *members)
+    if (m->member_id() == a.id) ada = m;
+  CAF_REQUIRE(ada != nullptr);
+  CAF_CHECK_EQUAL(ada->name()->str(), "ada");
+  CAF_CHECK_EQUAL(ada->role(), fb::Role::Spectator);
+  CAF_REQUIRE(ada->marker() != nullptr);
+  CAF_CHECK_EQUAL(ada->marker()->x(), 1.5f);
+  CAF_REQUIRE(ada->head_position() != nullptr);
+  CAF_CHECK_EQUAL(ada->head_position()->z(), 1.6f);
+  CAF_CHECK(team_inbox->markers.empty());
+}
+
+CAF_TEST(a member who leaves drops out of the member list) {
+  const auto a = join(session::Role::kOperator, "op-secret", "ada");
+  const auto b = join(session::Role::kOperator, "op-secret", "bob");
+  self->send(session, leave_atom::value, b.id);
+  run();
+  const auto lists = a.inbox->of(fb::Message::Members);
+  CAF_REQUIRE(!lists.empty());
+  CAF_CHECK_EQUAL(lists.back()->message_as_Members()->members()->size(), 1u);
+}
+
+CAF_TEST(a joining member gets the current goal then the goals set later) {
+  SessionConfig config;
+  config.name = "lab";
+  config.status_period_s = 0.0;
+  config.goal = Eigen::Vector3d(5.5, -0.1, 1.0);
+  session = sys.spawn(session_actor, config, team, caf::actor{});
+  run();
+  const auto a = join(session::Role::kOperator, "");
+  auto goals = a.inbox->of(fb::Message::FinalGoal);
+  CAF_REQUIRE_EQUAL(goals.size(), 1u);
+  CAF_CHECK_EQUAL(goals[0]->message_as_FinalGoal()->position()->x(), 5.5f);
+  control(a, protocol::ControlAction::kAcquire);
+  self->send(session, goal_atom::value, a.id, protocol::FinalGoal{epoch_seen(a), Eigen::Vector3d(2, 1, 1)});
+  run();
+  const auto late = join(session::Role::kSpectator, "");
+  goals = late.inbox->of(fb::Message::FinalGoal);
+  CAF_REQUIRE_EQUAL(goals.size(), 1u);
+  CAF_CHECK_EQUAL(goals[0]->message_as_FinalGoal()->position()->x(), 2.0f);
+}
+
+CAF_TEST(a new member gets the map snapshot before any delta and no delta the snapshot holds) {
+  const auto snapshot = protocol::encode_snapshot(5, 0.2, {map::VoxelKey{1, 2, 3}});
+  auto fake_map = sys.spawn([=](caf::event_based_actor*) -> caf::behavior {
+    return {[=](snapshot_atom) -> protocol::Frame { return snapshot; }};
+  });
+  SessionConfig config;
+  config.name = "lab";
+  config.status_period_s = 0.0;
+  session = sys.spawn(session_actor, config, team, fake_map);
+  run();
+  auto inbox = std::make_shared<Inbox>();
+  const auto member = sys.spawn(recorder, inbox);
+  protocol::Hello hello;
+  hello.session = "lab";
+  self->send(session, join_atom::value, member, hello);
+  sched.run_once();  // the session handles the join and asks the map; the map has not answered
+  map::MapDelta old_delta{4, 5, false, {map::VoxelKey{1, 2, 3}}, {}};
+  self->send(session, frame_atom::value, protocol::encode_delta(old_delta, 0.2));
+  run();
+  map::MapDelta new_delta{5, 6, false, {map::VoxelKey{4, 5, 6}}, {}};
+  self->send(session, frame_atom::value, protocol::encode_delta(new_delta, 0.2));
+  run();
+  std::vector<fb::Message> map_frames;
+  for (const auto& f : inbox->frames) {
+    const auto type = fb::GetEnvelope(f->data())->message_type();
+    if (type == fb::Message::OccupancySnapshot || type == fb::Message::OccupancyDelta) map_frames.push_back(type);
+  }
+  CAF_REQUIRE_EQUAL(map_frames.size(), 2u);
+  CAF_CHECK_EQUAL(map_frames[0], fb::Message::OccupancySnapshot);
+  CAF_CHECK_EQUAL(map_frames[1], fb::Message::OccupancyDelta);
+  CAF_CHECK_EQUAL(inbox->of(fb::Message::OccupancyDelta)[0]->message_as_OccupancyDelta()->from_version(), 5u);
 }
 
 CAF_TEST_FIXTURE_SCOPE_END()

@@ -1,0 +1,121 @@
+// Shared by the browser tests: start flockxr-server on a free loopback port, launch Debian's
+// Chromium headless through playwright-core, and wait on the page's test hooks.
+import { spawn } from 'node:child_process';
+import { mkdirSync } from 'node:fs';
+import { createRequire } from 'node:module';
+import { dirname, join, resolve } from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const here = dirname(fileURLToPath(import.meta.url));
+const webxr = resolve(here, '../../webxr');
+const require = createRequire(join(webxr, 'package.json'));
+export const { chromium } = require('playwright-core');
+export const iwerScript = join(webxr, 'node_modules/iwer/build/iwer.min.js');
+
+const serverBinary = process.env.FLOCKXR_SERVER;
+export const artifacts = process.env.FLOCKXR_ARTIFACTS ?? resolve(here, '../../build/test-artifacts');
+mkdirSync(artifacts, { recursive: true });
+
+/// Starts flockxr-server with `args` on port 0 (the OS picks a free one) and resolves once it
+/// prints its URL and /healthz answers. `stop()` ends it (and is safe to call twice).
+export async function startServer(args = []) {
+  if (!serverBinary) throw new Error('FLOCKXR_SERVER (the flockxr-server binary) is not set');
+  const child = spawn(serverBinary, ['--address', '127.0.0.1', '--port', '0', ...args], { stdio: ['ignore', 'pipe', 'pipe'] });
+  let output = '';
+  const url = await new Promise((resolvePromise, reject) => {
+    const timer = setTimeout(() => reject(new Error(`flockxr-server printed no URL in 20 s:\n${output}`)), 20000);
+    const onData = (chunk) => {
+      output += chunk;
+      const match = /open (https?:\/\/127\.0\.0\.1:\d+)\//.exec(output);
+      if (match) {
+        clearTimeout(timer);
+        resolvePromise(match[1]);
+      }
+    };
+    child.stdout.on('data', onData);
+    child.stderr.on('data', onData);
+    child.on('exit', (code) => reject(new Error(`flockxr-server exited with ${code}:\n${output}`)));
+  });
+  const stop = async () => {
+    if (child.exitCode !== null) return;
+    child.kill('SIGTERM');
+    await new Promise((r) => {
+      const kill = setTimeout(() => child.kill('SIGKILL'), 5000);
+      child.once('exit', () => {
+        clearTimeout(kill);
+        r();
+      });
+    });
+  };
+  return { url, child, stop, output: () => output };
+}
+
+export async function launchBrowser() {
+  return chromium.launch({
+    executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
+    headless: true,
+    args: [
+      '--no-sandbox',
+      '--no-first-run',
+      '--disable-background-networking',
+      '--disable-component-update',
+      '--disable-sync',
+      '--use-gl=angle',
+      '--use-angle=swiftshader',
+      '--enable-unsafe-swiftshader',
+      '--ignore-gpu-blocklist',
+    ],
+  });
+}
+
+/// Opens the app with URL parameters and collects its console (for failure reports).
+export async function openApp(browser, url, params = {}, { initScripts = [], viewport = { width: 1280, height: 800 } } = {}) {
+  const context = await browser.newContext({ viewport });
+  for (const script of initScripts) await context.addInitScript(script);
+  const page = await context.newPage();
+  const logs = [];
+  page.on('console', (m) => logs.push(`${m.type()}: ${m.text()}`));
+  page.on('pageerror', (e) => logs.push(`pageerror: ${e.message}`));
+  const query = new URLSearchParams(params).toString();
+  await page.goto(`${url}/?${query}`);
+  await page.waitForFunction(() => window.__flockxr !== undefined, null, { timeout: 15000 });
+  return { page, context, logs };
+}
+
+export const summary = (page) => page.evaluate(() => window.__flockxr.summary());
+
+/// Polls the page's summary until `predicate` holds; fails with the last summary and logs.
+export async function waitForSummary(page, predicate, what, timeoutMs = 20000, logs = []) {
+  const deadline = Date.now() + timeoutMs;
+  let last;
+  while (Date.now() < deadline) {
+    last = await summary(page);
+    if (predicate(last)) return last;
+    await page.waitForTimeout(100);
+  }
+  throw new Error(`timed out waiting for ${what}; last summary ${JSON.stringify(last)}\nconsole:\n${logs.slice(-20).join('\n')}`);
+}
+
+export const distance = (a, b) => Math.hypot(a.x - b.x, a.y - b.y, a.z - b.z);
+
+/// What the WebGL canvas shows: how many distinct colours (quantised) and the share of pixels
+/// that differ from the background. A blank or frozen-black canvas has one colour.
+export function canvasStats(page) {
+  return page.evaluate(() => {
+    const source = document.querySelector('#app canvas');
+    const probe = document.createElement('canvas');
+    probe.width = 320;
+    probe.height = 200;
+    const ctx = probe.getContext('2d');
+    ctx.drawImage(source, 0, 0, probe.width, probe.height);
+    const data = ctx.getImageData(0, 0, probe.width, probe.height).data;
+    const colors = new Set();
+    let differ = 0;
+    const [r0, g0, b0] = [data[0], data[1], data[2]];
+    for (let i = 0; i < data.length; i += 4) {
+      colors.add(((data[i] >> 4) << 8) | ((data[i + 1] >> 4) << 4) | (data[i + 2] >> 4));
+      if (Math.abs(data[i] - r0) + Math.abs(data[i + 1] - g0) + Math.abs(data[i + 2] - b0) > 30) differ++;
+    }
+    return { distinctColors: colors.size, differentFraction: differ / (data.length / 4) };
+  });
+}

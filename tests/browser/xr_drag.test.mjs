@@ -1,0 +1,55 @@
+// Immersive mode on an emulated Quest 3 (iwer): enter VR, bring the right controller to the
+// marker and squeeze (that asks for control), squeeze again to grab, move, release: the team
+// follows the marker.
+import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { test } from 'node:test';
+import { artifacts, distance, iwerScript, launchBrowser, openApp, startServer, summary, waitForSummary } from './support.mjs';
+
+const installQuest3 = `${readFileSync(iwerScript, 'utf8')}
+window.__iwer = new IWER.XRDevice(IWER.metaQuest3);
+window.__iwer.installRuntime({ forceInstall: true });`;
+
+async function squeeze(page, value) {
+  await page.evaluate((v) => window.__iwer.controllers.right.updateButtonValue('squeeze', v), value);
+  await page.waitForTimeout(300);
+}
+
+async function controllerTo(page, p) {
+  await page.evaluate(([x, y, z]) => window.__iwer.controllers.right.position.set(x, y, z), p);
+  await page.waitForTimeout(200);
+}
+
+test('an emulated Quest 3 grabs the marker and drags the team', async (t) => {
+  const server = await startServer();
+  t.after(() => server.stop());
+  const browser = await launchBrowser();
+  t.after(() => browser.close());
+  const { page, logs } = await openApp(browser, server.url, { role: 'operator', name: 'quest' }, { initScripts: [installQuest3] });
+  await waitForSummary(page, (s) => s.connection === 'open' && s.memberId !== null && s.drones === 3, 'joined', 20000, logs);
+  await page.waitForSelector('#VRButton', { timeout: 10000 });
+  await page.click('#VRButton');
+  await waitForSummary(page, (s) => s.xrPresenting && s.xrControllers >= 1, 'the immersive session with its controllers', 10000, logs);
+
+  const marker = await page.evaluate(() => window.__flockxr.worldOf('marker'));
+  await controllerTo(page, marker);
+  await squeeze(page, 1);
+  await squeeze(page, 0);
+  const holding = await waitForSummary(page, (s) => s.iHold, 'control taken from VR', 5000, logs);
+
+  const grabAt = await page.evaluate(() => window.__flockxr.worldOf('marker'));
+  await controllerTo(page, grabAt);
+  await squeeze(page, 1);
+  await waitForSummary(page, (s) => s.xrGrabs === 1, 'the marker grabbed', 3000, logs);
+  for (let i = 1; i <= 10; ++i) await controllerTo(page, [grabAt[0] + (1.5 * i) / 10, grabAt[1], grabAt[2]]);
+  await squeeze(page, 0);
+
+  const dropped = await summary(page);
+  assert.ok(dropped.marker, 'the marker stands where it was let go');
+  assert.ok(dropped.marker.x > holding.barycenter.x + 1.0, `marker x ${dropped.marker.x} moved with the controller`);
+  const before = distance(holding.barycenter, dropped.marker);
+  const moved = await waitForSummary(page, (s) => distance(s.barycenter, dropped.marker) < before - 0.5, 'the team following', 20000, logs);
+  assert.equal(moved.lastError, null);
+  await page.screenshot({ path: join(artifacts, 'xr_drag.png') });
+});

@@ -1,0 +1,23 @@
+# The WebXR client: TypeScript from schema/*.fbs (flatc --ts), type-checked with tsc and
+# bundled by vite into ${FLOCKXR_WEB_DIST}. The npm packages come from scripts/install-deps.sh
+# (npm ci against package-lock.json).
+find_program(FLOCKXR_NPX npx REQUIRED)
+find_program(FLOCKXR_NODE node REQUIRED)
+set(web_dir ${CMAKE_CURRENT_SOURCE_DIR})
+if(NOT EXISTS ${web_dir}/node_modules/vite)
+  message(FATAL_ERROR "webxr/node_modules is missing: run scripts/install-deps.sh (it runs npm ci in webxr/)")
+endif()
+file(GLOB_RECURSE web_sources CONFIGURE_DEPENDS ${web_dir}/src/*.ts ${web_dir}/src/*.css)
+list(FILTER web_sources EXCLUDE REGEX "/src/generated/")
+file(GLOB schemas CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/schema/*.fbs)
+add_custom_command(
+  OUTPUT ${FLOCKXR_WEB_DIST}/index.html
+  COMMAND ${CMAKE_COMMAND} -E env FLATC=$<TARGET_FILE:flatbuffers::flatc> ${FLOCKXR_NODE} scripts/gen-schema.mjs
+  COMMAND ${FLOCKXR_NPX} --no-install tsc --noEmit
+  COMMAND ${FLOCKXR_NPX} --no-install vite build --logLevel warn --outDir ${FLOCKXR_WEB_DIST} --emptyOutDir
+  WORKING_DIRECTORY ${web_dir}
+  DEPENDS ${web_sources} ${schemas} ${web_dir}/index.html ${web_dir}/vite.config.ts ${web_dir}/tsconfig.json
+          ${web_dir}/package-lock.json ${web_dir}/scripts/gen-schema.mjs
+  COMMENT "webxr: flatc --ts, tsc, vite build -> ${FLOCKXR_WEB_DIST}"
+  VERBATIM)
+add_custom_target(flockxr-webxr ALL DEPENDS ${FLOCKXR_WEB_DIST}/index.html)

@@ -1,0 +1,212 @@
+/// The FlockXR browser client: composes the connection, my control session, the scene layers,
+/// the desktop and immersive inputs and the HUD. URL parameters: session, role
+/// (operator|spectator|admin), token, name, ws (the WebSocket URL), align (T_V^I:
+/// tx,ty,tz,yawDeg,scale), bench (a synthetic load for the frame-time benchmark, no server).
+import * as THREE from 'three';
+import { VRButton } from 'three/addons/webxr/VRButton.js';
+import { DesktopInput } from './input/desktop-input';
+import { XrInput } from './input/xr-input';
+import { Connection, type ConnectionState } from './net/connection';
+import { Role, encodeMemberPose, type ServerEvent, type Vec } from './protocol/wire';
+import { identityAlignment, parseAlignment } from './scene/alignment';
+import { DroneModels } from './scene/drone-models';
+import { Markers } from './scene/markers';
+import { Stage } from './scene/stage';
+import { TeamOverlays } from './scene/team-overlays';
+import { VoxelLayer } from './scene/voxel-layer';
+import { ControlSession } from './session/control';
+import { FrameStats } from './ui/frame-stats';
+import { Hud } from './ui/hud';
+import { installTestHooks } from './test-hooks';
+import { loadSyntheticScene } from './bench/synthetic-scene';
+
+const params = new URLSearchParams(location.search);
+const roles: Record<string, Role> = { operator: Role.Operator, spectator: Role.Spectator, admin: Role.Admin };
+const roleParam = params.get('role') ?? 'operator';
+const role = roles[roleParam] ?? Role.Spectator;
+const name = params.get('name') ?? `${roleParam}-${Math.floor(Math.random() * 1000)}`;
+const wsUrl = params.get('ws') ?? `${location.protocol === 'https:' ? 'wss' : 'ws'}://${location.host}/ws`;
+const bench = params.has('bench');
+
+const { alignment, error: alignError } = parseAlignment(params.get('align'), identityAlignment());
+const stage = new Stage(document.getElementById('app')!, alignment);
+const voxels = new VoxelLayer();
+const drones = new DroneModels();
+const overlays = new TeamOverlays();
+const markers = new Markers();
+stage.inertial.add(voxels.group, drones.group, overlays.group, markers.group);
+
+let barycenter: Vec = { x: 0, y: 0, z: 1 };
+let teamUpdates = 0;
+let membersSeen = 0;
+let lastError: ServerEvent | null = null;
+let connectionState: ConnectionState = 'connecting';
+
+let connection: Connection | null = null;
+const send = (frame: Uint8Array): boolean => connection?.send(frame) ?? false;
+const hud = new Hud({
+  take: () => session.take(),
+  release: () => session.release(),
+  toggleGoalMode: () => (desktop.goalMode = !desktop.goalMode),
+  grant: () => session.grant(),
+  deny: () => session.deny(),
+});
+const session: ControlSession = new ControlSession(role, send, () => hud.control(session, name));
+const note = (text: string): void => hud.note(text);
+const desktop = new DesktopInput(stage, session, { handle: markers.mine, barycenter: () => barycenter, note });
+const xr = new XrInput(stage, session, markers.mine, note);
+if (alignError) note(alignError);
+
+function onEvent(event: ServerEvent): void {
+  switch (event.kind) {
+    case 'welcome':
+      session.welcome(event.memberId, event.role);
+      break;
+    case 'team':
+      teamUpdates++;
+      barycenter = event.barycenter;
+      drones.update(event.drones);
+      overlays.team(event.barycenter, event.migrationPoint, event.userForce, event.commanded);
+      hud.teamSummary(event.drones.length, drones.lostCount(), voxels.size, overlays.planPoints);
+      break;
+    case 'snapshot':
+      voxels.snapshot(event.version, event.resolutionM, event.keys);
+      break;
+    case 'delta':
+      voxels.delta(event.fromVersion, event.toVersion, event.added, event.removed);
+      break;
+    case 'plan':
+      overlays.path(event.points);
+      break;
+    case 'goal':
+      overlays.finalGoal(event.position);
+      break;
+    case 'control':
+      session.status(event);
+      break;
+    case 'members':
+      hud.memberNames = new Map(event.members.map((m) => [m.memberId, m.name]));
+      membersSeen = markers.members(event.members, session.memberId);
+      break;
+    case 'error':
+      lastError = event;
+      note(`Server: ${event.codeName}: ${event.reason}`);
+      break;
+    case 'pong':
+      break;
+  }
+}
+
+async function defaultSession(): Promise<string> {
+  const named = params.get('session');
+  if (named) return named;
+  try {
+    const response = await fetch('/api/sessions');
+    const list = (await response.json()) as { sessions: string[] };
+    if (list.sessions.length > 0) return list.sessions[0];
+  } catch (err) {
+    console.warn(`flockxr: /api/sessions: ${(err as Error).message}; joining 'paper'`);
+  }
+  return 'paper';
+}
+
+async function describeXr(): Promise<void> {
+  if (!window.isSecureContext) {
+    hud.sticky('WebXR needs a secure origin (HTTPS): start the server with --tls-self-signed. Desktop mode meanwhile.');
+    return;
+  }
+  if (!('xr' in navigator) || !navigator.xr) {
+    hud.sticky('This browser has no WebXR: desktop mode.');
+    return;
+  }
+  const vr = await navigator.xr.isSessionSupported('immersive-vr').catch(() => false);
+  if (!vr) {
+    hud.sticky('No VR headset found: desktop mode.');
+    return;
+  }
+  document.body.appendChild(VRButton.createButton(stage.renderer));
+  hud.sticky('Headset found: press ENTER VR, then squeeze near the red marker to drag it.');
+}
+
+/// My head (headset or camera) and marker for the other members, at 10 Hz.
+function sendMemberPose(): void {
+  const camera = stage.renderer.xr.isPresenting ? stage.renderer.xr.getCamera() : stage.camera;
+  const position = stage.toInertial(camera.getWorldPosition(new THREE.Vector3()));
+  const inertialRotation = stage.inertial.getWorldQuaternion(new THREE.Quaternion());
+  const q = inertialRotation.invert().multiply(camera.getWorldQuaternion(new THREE.Quaternion()));
+  send(encodeMemberPose({ position, orientation: { x: q.x, y: q.y, z: q.z, w: q.w } }, session.marker));
+}
+
+const frames = new FrameStats();
+stage.renderer.setAnimationLoop((timeMs: number) => {
+  frames.tick(timeMs);
+  const now = performance.now();
+  session.tick(now);
+  if (stage.renderer.xr.isPresenting) xr.update(now);
+  else desktop.update();
+  markers.place(session.marker, barycenter);
+  overlays.migrationPoint.rotation.z += 0.02;
+  stage.renderer.render(stage.scene, stage.camera);
+});
+
+installTestHooks({
+  stage,
+  markers,
+  overlays,
+  session,
+  frames,
+  controllers: () => xr.controllerPositions(),
+  summary: () => ({
+    connection: connectionState,
+    memberId: session.memberId === null ? null : Number(session.memberId),
+    role: roleParam,
+    holder: session.holder === null ? null : Number(session.holder),
+    iHold: session.iHold,
+    epoch: Number(session.epoch),
+    takeoverRequester: session.takeoverRequester === null ? null : Number(session.takeoverRequester),
+    drones: drones.ids.length,
+    droneIds: drones.ids,
+    lostDrones: drones.lostCount(),
+    voxels: voxels.size,
+    mapVersion: Number(voxels.version),
+    mapVersionGaps: voxels.versionGaps,
+    planPoints: overlays.planPoints,
+    goalVisible: overlays.goal.visible,
+    barycenter,
+    marker: session.marker,
+    forceN: overlays.forceN,
+    teamUpdates,
+    otherMembers: membersSeen,
+    otherMarkers: markers.visibleMarkers(),
+    badFrames: connection?.badFrames ?? 0,
+    lastError: lastError && lastError.kind === 'error' ? `${lastError.codeName}: ${lastError.reason}` : null,
+    xrPresenting: stage.renderer.xr.isPresenting,
+    xrGrabs: xr.grabs,
+    xrControllers: xr.connected,
+  }),
+});
+
+if (bench) {
+  const counts = params.get('bench')!.split(',').map(Number);
+  loadSyntheticScene(voxels, drones, overlays, counts[0] || 50000, counts[1] || 10);
+  connectionState = 'closed';
+  hud.connection('closed', 'benchmark mode: synthetic scene, no server');
+} else {
+  void describeXr();
+  void defaultSession().then((sessionName) => {
+    connection = new Connection(
+      { url: wsUrl, session: sessionName, role, token: params.get('token') ?? '', name },
+      {
+        onEvent,
+        onState: (state, reason) => {
+          connectionState = state;
+          if (state !== 'open') session.disconnected();
+          hud.connection(state, reason);
+        },
+        onLatency: (rtt) => hud.latencyMs(rtt),
+      },
+    );
+    connection.start();
+    window.setInterval(sendMemberPose, 100);
+  });
+}

@@ -1,0 +1,47 @@
+/// What the browser tests and the benchmark read and drive: `window.__flockxr`. A scene
+/// summary, screen positions of scene objects (for real mouse drags), the marker's position in
+/// the XR reference space (for an emulated controller), and the frame-time statistics.
+import * as THREE from 'three';
+import type { Markers } from './scene/markers';
+import type { Stage } from './scene/stage';
+import type { TeamOverlays } from './scene/team-overlays';
+import type { ControlSession } from './session/control';
+import type { FrameStats } from './ui/frame-stats';
+
+export interface TestHookSources {
+  stage: Stage;
+  markers: Markers;
+  overlays: TeamOverlays;
+  session: ControlSession;
+  frames: FrameStats;
+  controllers: () => number[][];
+  summary: () => Record<string, unknown>;
+}
+
+export function installTestHooks(s: TestHookSources): void {
+  const objects: Record<string, () => THREE.Object3D> = {
+    marker: () => s.markers.mine,
+    barycenter: () => s.overlays.barycenter,
+    goal: () => s.overlays.goal,
+  };
+  const screenOfWorld = (world: THREE.Vector3): { x: number; y: number } => {
+    const ndc = world.project(s.stage.camera);
+    const rect = s.stage.renderer.domElement.getBoundingClientRect();
+    return { x: rect.left + ((ndc.x + 1) / 2) * rect.width, y: rect.top + ((1 - ndc.y) / 2) * rect.height };
+  };
+  (window as unknown as { __flockxr: unknown }).__flockxr = {
+    summary: s.summary,
+    /// Page coordinates [px] of a named object.
+    screenOf: (name: string) => screenOfWorld(objects[name]().getWorldPosition(new THREE.Vector3())),
+    /// Page coordinates [px] of a point of frame I [m].
+    screenOfInertial: (x: number, y: number, z: number) => screenOfWorld(s.stage.toWorld(new THREE.Vector3(x, y, z))),
+    /// A named object's position in frame V (the XR reference space) [m].
+    worldOf: (name: string) => objects[name]().getWorldPosition(new THREE.Vector3()).toArray(),
+    /// The XR controllers' positions in frame V [m].
+    controllers: s.controllers,
+    take: () => s.session.take(),
+    release: () => s.session.release(),
+    frameStats: () => s.frames.summary(),
+    resetFrameStats: () => s.frames.reset(),
+  };
+}

@@ -1,0 +1,89 @@
+/// The heads-up display: connection state (with a banner while reconnecting), my role, who
+/// holds control, takeover requests to grant or deny, the ping latency, and short notes.
+import type { ConnectionState } from '../net/connection';
+import { Role } from '../protocol/wire';
+import type { ControlSession } from '../session/control';
+
+export interface HudActions {
+  take(): void;
+  release(): void;
+  toggleGoalMode(): boolean;
+  grant(): void;
+  deny(): void;
+}
+
+const roleName = (r: Role): string => (r === Role.Admin ? 'admin' : r === Role.Operator ? 'operator' : 'spectator');
+
+const el = <T extends HTMLElement>(id: string): T => {
+  const found = document.getElementById(id);
+  if (!found) throw new Error(`the page lacks #${id}`);
+  return found as T;
+};
+
+export class Hud {
+  private readonly banner = el('banner');
+  private readonly role = el('hud-role');
+  private readonly holder = el('hud-holder');
+  private readonly latency = el('hud-latency');
+  private readonly team = el('hud-team');
+  private readonly notes = el('hud-notes');
+  private readonly take = el<HTMLButtonElement>('btn-take');
+  private readonly release = el<HTMLButtonElement>('btn-release');
+  private readonly goal = el<HTMLButtonElement>('btn-goal');
+  private readonly request = el('hud-request');
+  private readonly grant = el<HTMLButtonElement>('btn-grant');
+  private readonly deny = el<HTMLButtonElement>('btn-deny');
+  private noteTimer: number | undefined;
+  memberNames = new Map<bigint, string>();
+
+  constructor(actions: HudActions) {
+    this.take.onclick = () => actions.take();
+    this.release.onclick = () => actions.release();
+    this.goal.onclick = () => this.goal.classList.toggle('active', actions.toggleGoalMode());
+    this.grant.onclick = () => actions.grant();
+    this.deny.onclick = () => actions.deny();
+  }
+
+  connection(state: ConnectionState, reason: string): void {
+    this.banner.hidden = state === 'open';
+    this.banner.textContent = state === 'reconnecting' ? `Reconnecting to the server… (${reason})` : state === 'closed' ? `Disconnected: ${reason}` : 'Connecting…';
+    document.body.dataset.connection = state;
+  }
+
+  control(session: ControlSession, name: string): void {
+    const me = session.memberId === null ? '' : ` #${session.memberId}`;
+    this.role.textContent = `${name}${me} · ${roleName(session.role)}`;
+    const holder = session.holder === null ? 'nobody' : session.iHold ? 'you' : session.holderName || `member ${session.holder}`;
+    this.holder.textContent = `control: ${holder}`;
+    const joined = session.memberId !== null;
+    const command = session.canCommand && joined;
+    this.take.disabled = !command || session.iHold;
+    this.take.textContent = session.holder === null ? 'Take control' : session.role === Role.Admin ? 'Force take' : 'Request takeover';
+    this.release.disabled = !command || !session.iHold;
+    this.goal.disabled = !command || !session.iHold;
+    const requester = session.takeoverRequester;
+    this.request.hidden = !(session.iHold && requester !== null);
+    if (requester !== null) this.request.firstElementChild!.textContent = `${this.memberNames.get(requester) ?? `member ${requester}`} asks for control`;
+    document.body.dataset.role = roleName(session.role);
+  }
+
+  latencyMs(rtt: number): void {
+    this.latency.textContent = `ping ${rtt.toFixed(0)} ms`;
+  }
+
+  teamSummary(drones: number, lost: number, voxels: number, planPoints: number): void {
+    this.team.textContent = `${drones} drones${lost ? ` (${lost} lost)` : ''} · ${voxels} voxels · plan ${planPoints} pts`;
+  }
+
+  /// A note that fades after a few seconds (errors from the server, hints).
+  note(text: string): void {
+    this.notes.textContent = text;
+    window.clearTimeout(this.noteTimer);
+    this.noteTimer = window.setTimeout(() => (this.notes.textContent = ''), 6000);
+  }
+
+  /// A note that stays (WebXR availability).
+  sticky(text: string): void {
+    el('hud-xr').textContent = text;
+  }
+}

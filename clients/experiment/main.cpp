@@ -19,9 +19,11 @@ int main(int argc, char** argv) {
   CLI::App app{"Runs the paper's experiment: baseline (J_usr off) against shared control (J_usr on)."};
   std::string out_dir, scenario_path = FLOCKXR_DEFAULT_SCENARIO;
   int seeds = 1;
+  bool trace = false;
   app.add_option("--out", out_dir, "Directory for table.csv, table.md, runs.csv and the SVG plots")->required();
   app.add_option("--scenario", scenario_path, "Scenario file (YAML)")->capture_default_str();
   app.add_option("--seeds", seeds, "Runs per condition, one per sensor-noise seed")->check(CLI::Range(1, 1000));
+  app.add_flag("--trace", trace, "Also write DIR/trace_<condition>_<seed>.csv with every sample of every run");
   CLI11_PARSE(app, argc, argv);
 
   const auto loaded = sim::load_scenario(scenario_path);
@@ -44,11 +46,19 @@ int main(int argc, char** argv) {
       auto log = experiment::run_mission(scenario, condition, static_cast<unsigned>(seed));
       const auto m = experiment::compute_metrics(log);
       std::printf("seed %d/%d %-8s %s in %6.1f s  min obstacle %.2f m  min inter-agent %.2f m  mean |F_usr| %.2f N  "
-                  "plans %zu (%zu failed, %.1f ms mean)\n",
+                  "plans %zu (%zu failed, %.1f ms mean)  lateral: team %+.2f m, plan %+.2f m, pull offset <= %.2f m\n",
                   seed, seeds, experiment::to_string(condition), log.reached_goal ? "reached the goal" : "did NOT reach",
                   m.time_to_goal_s, m.min_obstacle_distance_m, m.min_inter_agent_distance_m, m.mean_user_force_n,
-                  log.plans, log.failed_plans, log.plans ? log.plan_ms_total / static_cast<double>(log.plans) : 0.0);
+                  log.plans, log.failed_plans, log.plans ? log.plan_ms_total / static_cast<double>(log.plans) : 0.0,
+                  m.bar_lateral_m, m.plan_lateral_m, m.max_pull_offset_m);
       std::fflush(stdout);
+      if (trace) {
+        const std::string path = out_dir + "/trace_" + experiment::to_string(condition) + "_" + std::to_string(seed) + ".csv";
+        if (auto e = experiment::write_trace(path, log); !e.empty()) {
+          std::cerr << "flockxr-experiment: " << e << "\n";
+          return 1;
+        }
+      }
       (condition == experiment::Condition::kBaseline ? baseline : shared).push_back(m);
       if (seed == 1) (condition == experiment::Condition::kBaseline ? first_baseline : first_shared) = std::move(log);
     }

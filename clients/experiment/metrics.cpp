@@ -31,6 +31,20 @@ Metrics compute_metrics(const RunLog& log) {
   m.min_inter_agent_distance_m = min_pair;
   m.mean_user_force_n = force / static_cast<double>(log.samples.size());
   m.reached_goal = log.reached_goal ? 1.0 : 0.0;
+
+  const Eigen::Vector3d start = log.samples.front().p_bar;
+  Eigen::Vector2d along = (log.goal - start).head<2>();
+  if (along.norm() > 1e-9) along.normalize();
+  const Eigen::Vector2d left(-along.y(), along.x());
+  auto widest = [&](double& keep, const Eigen::Vector3d& p) {
+    const double lateral = left.dot((p - start).head<2>());
+    if (std::abs(lateral) > std::abs(keep)) keep = lateral;
+  };
+  for (const Sample& s : log.samples) {
+    widest(m.bar_lateral_m, s.p_bar);
+    widest(m.plan_lateral_m, s.p_r);
+    m.max_pull_offset_m = std::max(m.max_pull_offset_m, (s.p_c - s.p_r).norm());
+  }
   return m;
 }
 

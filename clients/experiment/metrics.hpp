@@ -17,6 +17,14 @@ struct Metrics {
   double min_inter_agent_distance_m = 0.0;  ///< between drone centres
   double mean_user_force_n = 0.0;           ///< mean |F_usr| over the run
   double reached_goal = 0.0;                ///< 1 or 0
+  // Route figures (not in Table II): which way the team went and what moved it there.
+  /// Signed lateral offset [m] of the barycentre from the straight line start -> goal, the
+  /// largest in magnitude over the run (positive to the left of the direction of travel).
+  double bar_lateral_m = 0.0;
+  /// The same for p_r, the reference on the plan: where the plans went.
+  double plan_lateral_m = 0.0;
+  /// Largest admittance offset |p_c - p_r| [m]: how far the pull moved the migration point off the plan.
+  double max_pull_offset_m = 0.0;
 };
 
 /// Row names, as in table.csv.

@@ -56,6 +56,7 @@ RunLog run_mission(const sim::Scenario& sc, Condition condition, unsigned seed) 
   RunLog log;
   log.condition = condition;
   log.seed = seed;
+  log.goal = sc.goal;
 
   planner::PlannerConfig planner_config = sc.planner;
   if (condition == Condition::kBaseline) planner_config.rho_usr = 0.0;
@@ -133,6 +134,7 @@ RunLog run_mission(const sim::Scenario& sc, Condition condition, unsigned seed) 
     Sample s;
     s.t_s = t;
     s.p_bar = p_bar;
+    s.p_r = step.p_r;
     s.p_c = step.p_c;
     s.marker = marker;
     s.user_force_n = step.user_force_n.norm();

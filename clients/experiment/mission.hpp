@@ -20,6 +20,7 @@ struct Sample {
   std::vector<double> obstacle_distance_m;   ///< per drone, to the true geometry
   std::vector<double> pair_distance_m;       ///< per pair (0,1), (0,2), ..., (1,2), ...
   Eigen::Vector3d p_bar = Eigen::Vector3d::Zero();
+  Eigen::Vector3d p_r = Eigen::Vector3d::Zero();  ///< the reference on the plan
   Eigen::Vector3d p_c = Eigen::Vector3d::Zero();
   Eigen::Vector3d marker = Eigen::Vector3d::Zero();
   double user_force_n = 0.0;                 ///< |F_usr|
@@ -29,6 +30,7 @@ struct Sample {
 struct RunLog {
   Condition condition = Condition::kShared;
   unsigned seed = 0;
+  Eigen::Vector3d goal = Eigen::Vector3d::Zero();  ///< the scenario's final goal [m]
   std::vector<Sample> samples;
   bool reached_goal = false;
   double time_to_goal_s = 0.0;  ///< or the run's duration when not reached

@@ -41,6 +41,20 @@ const char* kPalette[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e",
 
 }  // namespace
 
+std::string write_trace(const std::string& path, const RunLog& log) {
+  std::ofstream out(path);
+  out << "t_s,bar_x,bar_y,ref_x,ref_y,pc_x,pc_y,marker_x,marker_y,user_force_n,min_obstacle_m,min_pair_m\n";
+  for (const Sample& s : log.samples) {
+    double obstacle = 1e9, pair = 1e9;
+    for (double d : s.obstacle_distance_m) obstacle = std::min(obstacle, d);
+    for (double d : s.pair_distance_m) pair = std::min(pair, d);
+    out << fmt(s.t_s, 2) << "," << fmt(s.p_bar.x()) << "," << fmt(s.p_bar.y()) << "," << fmt(s.p_r.x()) << ","
+        << fmt(s.p_r.y()) << "," << fmt(s.p_c.x()) << "," << fmt(s.p_c.y()) << "," << fmt(s.marker.x()) << ","
+        << fmt(s.marker.y()) << "," << fmt(s.user_force_n) << "," << fmt(obstacle) << "," << fmt(pair) << "\n";
+  }
+  return out ? "" : "cannot write " + path;
+}
+
 std::string write_tables(const std::string& dir, const std::vector<Metrics>& baseline, const std::vector<Metrics>& shared) {
   const MetricSummary b = summarize(baseline), s = summarize(shared);
   std::ofstream csv(dir + "/table.csv");
@@ -52,13 +66,13 @@ std::string write_tables(const std::string& dir, const std::vector<Metrics>& bas
   std::ofstream runs(dir + "/runs.csv");
   runs << "condition,seed";
   for (const char* name : kMetricNames) runs << "," << name;
-  runs << "\n";
+  runs << ",bar_lateral_m,plan_lateral_m,max_pull_offset_m\n";
   for (std::size_t r = 0; r < baseline.size() + shared.size(); ++r) {
     const bool is_base = r < baseline.size();
     const Metrics& m = is_base ? baseline[r] : shared[r - baseline.size()];
     runs << (is_base ? "baseline" : "shared") << "," << (is_base ? r : r - baseline.size()) + 1;
     for (double v : values(m)) runs << "," << fmt(v, 4);
-    runs << "\n";
+    runs << "," << fmt(m.bar_lateral_m, 4) << "," << fmt(m.plan_lateral_m, 4) << "," << fmt(m.max_pull_offset_m, 4) << "\n";
   }
   if (!runs) return "cannot write " + dir + "/runs.csv";
 

@@ -15,6 +15,10 @@ namespace flockxr::experiment {
 std::string write_tables(const std::string& dir, const std::vector<Metrics>& baseline,
                          const std::vector<Metrics>& shared);
 
+/// Writes one run's samples as CSV (barycentre, reference p_r, migration point p_c, marker,
+/// |F_usr|, the closest drone-obstacle and drone-drone distances) to `path`.
+std::string write_trace(const std::string& path, const RunLog& log);
+
 /// Writes the Fig. 4 plots of one run per condition: trajectories.svg (coloured by |F_usr|),
 /// obstacle_distance.svg and inter_agent_distance.svg, each with a baseline and a shared panel.
 std::string write_plots(const std::string& dir, const sim::Scenario& scenario, const RunLog& baseline,

@@ -5,7 +5,7 @@ set -euo pipefail
 exe="$1"
 out="$(mktemp -d)"
 trap 'rm -rf "$out"' EXIT
-"$exe" --out "$out" --seeds 1 > "$out/log.txt"
+"$exe" --out "$out" --seeds 1 --trace > "$out/log.txt"
 grep -q "seed 1/1 baseline" "$out/log.txt"
 grep -q "seed 1/1 shared" "$out/log.txt"
 [ "$(head -1 "$out/table.csv")" = "metric,baseline,shared" ]
@@ -18,6 +18,11 @@ for f in trajectories.svg obstacle_distance.svg inter_agent_distance.svg table.m
   [ -s "$out/$f" ] || { echo "missing $f"; exit 1; }
 done
 grep -q "<svg" "$out/trajectories.svg"
+# The route figures and the per-sample traces.
+head -1 "$out/runs.csv" | grep -q ",bar_lateral_m,plan_lateral_m,max_pull_offset_m$"
+for c in baseline shared; do
+  [ "$(head -1 "$out/trace_${c}_1.csv" | cut -d, -f1-3)" = "t_s,bar_x,bar_y" ] || { echo "bad trace_${c}_1.csv"; exit 1; }
+done
 # Bad input is refused with a reason and a non-zero exit.
 if "$exe" --out "$out" --scenario /nonexistent.yaml 2> "$out/err.txt"; then exit 1; fi
 grep -q "cannot be opened" "$out/err.txt"

@@ -1,6 +1,7 @@
 #include "team/core/cohesion.hpp"
 #include "team/core/control_loop.hpp"
 #include "team/core/neighbor_grid.hpp"
+#include "team/core/replanning.hpp"
 #include "team/core/team_controller.hpp"
 
 #include <doctest/doctest.h>
@@ -144,4 +145,16 @@ TEST_CASE("the control loop holds position without a marker and follows the pull
   bar = (agents[0].p + agents[1].p + agents[2].p) / 3.0;
   CHECK(bar.x() > 1.0);  // the team moved toward the marker
   CHECK(last.user_force_n.x() < 2.0 * 2.0);
+}
+
+TEST_CASE("a replan trigger on the pull fires on a turn or a change, and a zero threshold switches it off") {
+  const Vector3d planned(2.0, 0, 0);
+  // GIVEN both triggers on (30 deg, 0.5 N)
+  CHECK(pull_changed(Vector3d(3.0, 0, 0), planned, 30.0, 0.5));     // 1 N stronger
+  CHECK(pull_changed(Vector3d(1.0, 1.0, 0), planned, 30.0, 10.0));  // turned by 45 deg
+  CHECK_FALSE(pull_changed(Vector3d(2.1, 0.1, 0), planned, 30.0, 0.5));
+  // WHEN a threshold is 0 THEN that trigger never fires (the paper replans on its period only)
+  CHECK_FALSE(pull_changed(Vector3d(3.0, 0, 0), planned, 30.0, 0.0));
+  CHECK_FALSE(pull_changed(Vector3d(0, 2.0, 0), planned, 0.0, 100.0));
+  CHECK_FALSE(pull_changed(Vector3d(-2.0, 3.0, 0), planned, 0.0, 0.0));
 }

@@ -28,7 +28,8 @@ struct LoopConfig {
   double control_rate_hz = 50.0;   ///< team loop (paper: 50 Hz)
   double replan_period_s = 2.0;    ///< planner period (paper: every 2 s)
   /// Replan early when the user force's direction turns by more than this [deg] or its
-  /// magnitude changes by more than replan_force_change_n since the last plan.
+  /// magnitude changes by more than replan_force_change_n since the last plan; 0 switches a
+  /// trigger off.
   double replan_force_angle_deg = 30.0;
   double replan_force_change_n = 0.5;
   /// A replan starts on the current plan at p_r (continuous plans) unless the barycentre is

@@ -13,8 +13,8 @@ planner::State replan_start(const admittance::PathReference& reference, const Ei
 }
 
 bool pull_changed(const Eigen::Vector3d& now, const Eigen::Vector3d& planned, double angle_deg, double change_n) {
-  if ((now - planned).norm() > change_n) return true;
-  if (now.norm() < 1e-3 || planned.norm() < 1e-3) return false;
+  if (change_n > 0.0 && (now - planned).norm() > change_n) return true;
+  if (!(angle_deg > 0.0) || now.norm() < 1e-3 || planned.norm() < 1e-3) return false;
   const double cos_angle = now.dot(planned) / (now.norm() * planned.norm());
   return cos_angle < std::cos(angle_deg * M_PI / 180.0);
 }

@@ -15,7 +15,8 @@ planner::State replan_start(const admittance::PathReference& reference, const Ei
                             const Eigen::Vector3d& v_bar, double max_gap_m);
 
 /// True when the pull changed enough since the last plan to replan early: its magnitude by
-/// more than `change_n` [N] or its direction by more than `angle_deg`.
+/// more than `change_n` [N] or its direction by more than `angle_deg`. A threshold <= 0
+/// switches that trigger off (the paper replans on its period only, Section III-B).
 bool pull_changed(const Eigen::Vector3d& now, const Eigen::Vector3d& planned, double angle_deg, double change_n);
 
 }  // namespace flockxr::team

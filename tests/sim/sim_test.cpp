@@ -114,6 +114,10 @@ TEST_CASE("the paper's scenario file loads with its parameters") {
   CHECK(s.control.team.desired_distance_m == 1.5);
   CHECK(s.control.repulsion.max_force_n == 25.0);
   CHECK(s.loop.control_rate_hz == 50.0);
+  // The paper replans every 2 s and on nothing else (Section III-B; docs/EXPERIMENT.md, cause 1).
+  CHECK(s.loop.replan_period_s == 2.0);
+  CHECK(s.loop.replan_force_angle_deg == 0.0);
+  CHECK(s.loop.replan_force_change_n == 0.0);
   CHECK(s.map.resolution_m == 0.2);
   CHECK(s.world.boxes().size() == 2);
   CHECK_FALSE(s.operator_script.steps.empty());

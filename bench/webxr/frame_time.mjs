@@ -34,7 +34,7 @@ console.log(`frame_time: ${dist}, Chromium ${browser.version()}, viewport 1280x8
 console.log('voxels  drones  frames  mean_ms  p50_ms  p95_ms  max_ms  fps');
 for (const load of loads) {
   const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
-  await page.goto(`${url}/?bench=${load}`);
+  await page.goto(`${url}/?bench=${load}${process.env.ANTIALIAS === '0' ? '&antialias=0' : ''}`);
   await page.waitForFunction(() => window.__flockxr !== undefined);
   await page.waitForTimeout(2000);
   await page.evaluate(() => window.__flockxr.resetFrameStats());

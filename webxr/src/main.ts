@@ -1,7 +1,8 @@
 /// The FlockXR browser client: composes the connection, my control session, the scene layers,
 /// the desktop and immersive inputs and the HUD. URL parameters: session, role
 /// (operator|spectator|admin), token, name, ws (the WebSocket URL), align (T_V^I:
-/// tx,ty,tz,yawDeg,scale), bench (a synthetic load for the frame-time benchmark, no server).
+/// tx,ty,tz,yawDeg,scale), antialias (0: off, for software rendering), bench (a synthetic load
+/// for the frame-time benchmark, no server).
 import * as THREE from 'three';
 import { VRButton } from 'three/addons/webxr/VRButton.js';
 import { DesktopInput } from './input/desktop-input';
@@ -29,7 +30,8 @@ const wsUrl = params.get('ws') ?? `${location.protocol === 'https:' ? 'wss' : 'w
 const bench = params.has('bench');
 
 const { alignment, error: alignError } = parseAlignment(params.get('align'), identityAlignment());
-const stage = new Stage(document.getElementById('app')!, alignment);
+const antialias = params.get('antialias') !== '0';
+const stage = new Stage(document.getElementById('app')!, alignment, antialias);
 const voxels = new VoxelLayer();
 const drones = new DroneModels();
 const overlays = new TeamOverlays();
@@ -188,7 +190,8 @@ installTestHooks({
 
 if (bench) {
   const counts = params.get('bench')!.split(',').map(Number);
-  loadSyntheticScene(voxels, drones, overlays, counts[0] || 50000, counts[1] || 10);
+  const count = (i: number, fallback: number): number => (Number.isFinite(counts[i]) && counts[i] >= 0 ? counts[i] : fallback);
+  loadSyntheticScene(voxels, drones, overlays, count(0, 50000), count(1, 10));
   connectionState = 'closed';
   hud.connection('closed', 'benchmark mode: synthetic scene, no server');
 } else {

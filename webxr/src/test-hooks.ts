@@ -42,6 +42,18 @@ export function installTestHooks(s: TestHookSources): void {
     take: () => s.session.take(),
     release: () => s.session.release(),
     frameStats: () => s.frames.summary(),
+    /// Renders the scene `n` times, each to completion (gl.finish): ms per frame, and what one
+    /// frame draws.
+    timeRender: (n: number) => {
+      const gl = s.stage.renderer.getContext();
+      const t0 = performance.now();
+      for (let i = 0; i < n; ++i) {
+        s.stage.renderer.render(s.stage.scene, s.stage.camera);
+        gl.finish();
+      }
+      const info = s.stage.renderer.info.render;
+      return { msPerFrame: (performance.now() - t0) / n, calls: info.calls, triangles: info.triangles };
+    },
     resetFrameStats: () => s.frames.reset(),
   };
 }

@@ -1,6 +1,7 @@
 /// The frame-time benchmark's load (URL `?bench=VOXELS,DRONES`, no server): a deterministic
-/// map of VOXELS occupied voxels in a 20 m x 20 m x 3 m block of pillars and walls, DRONES
-/// drones circling, and a plan, pushed through the same layers the server's frames drive.
+/// map shaped like the ones the drones build (a floor, then the shells of pillars of random
+/// size and place, up to VOXELS occupied voxels at 0.2 m), DRONES drones circling, and a
+/// plan, pushed through the same layers the server's frames drive.
 import type { DroneView, Vec } from '../protocol/wire';
 import type { DroneModels } from '../scene/drone-models';
 import type { TeamOverlays } from '../scene/team-overlays';
@@ -25,15 +26,28 @@ export function loadSyntheticScene(voxels: VoxelLayer, drones: DroneModels, over
   const keys = new Uint16Array(voxelCount * 3);
   const seen = new Set<number>();
   let n = 0;
-  while (n < voxelCount) {
-    const x = KEY_OFFSET - 50 + Math.floor(next() * 100);
-    const y = KEY_OFFSET - 50 + Math.floor(next() * 100);
-    const z = KEY_OFFSET + Math.floor(next() * 15);
+  const put = (x: number, y: number, z: number): void => {
     const packed = x + y * 65536 + z * 4294967296;
-    if (seen.has(packed)) continue;
+    if (n >= voxelCount || seen.has(packed)) return;
     seen.add(packed);
     keys.set([x, y, z], n * 3);
     n++;
+  };
+  // The floor: a square of side sqrt(0.7 N) voxels around the origin (70 % of the map).
+  const side = Math.floor(Math.sqrt(voxelCount * 0.7));
+  for (let i = 0; i < side; ++i) for (let j = 0; j < side; ++j) put(KEY_OFFSET - (side >> 1) + i, KEY_OFFSET - (side >> 1) + j, KEY_OFFSET);
+  // Pillars: hollow boxes 0.4-1.6 m wide and 3 m tall on the floor, until the count is reached.
+  while (n < voxelCount) {
+    const w = 2 + Math.floor(next() * 7);
+    const x0 = KEY_OFFSET - (side >> 1) + Math.floor(next() * (side - w));
+    const y0 = KEY_OFFSET - (side >> 1) + Math.floor(next() * (side - w));
+    for (let z = 1; z <= 15; ++z)
+      for (let i = 0; i < w; ++i) {
+        put(x0 + i, y0, KEY_OFFSET + z);
+        put(x0 + i, y0 + w - 1, KEY_OFFSET + z);
+        put(x0, y0 + i, KEY_OFFSET + z);
+        put(x0 + w - 1, y0 + i, KEY_OFFSET + z);
+      }
   }
   voxels.snapshot(1n, 0.2, keys);
   const plan: Vec[] = [];

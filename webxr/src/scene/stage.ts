@@ -12,8 +12,8 @@ export class Stage {
   /// The ground z = 0 of frame I, for picking goals and drag planes.
   readonly ground: THREE.Mesh;
 
-  constructor(container: HTMLElement, alignment: Alignment) {
-    this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+  constructor(container: HTMLElement, alignment: Alignment, antialias = true) {
+    this.renderer = new THREE.WebGLRenderer({ antialias, preserveDrawingBuffer: true });
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
     this.renderer.setSize(container.clientWidth || window.innerWidth, container.clientHeight || window.innerHeight);
     this.renderer.xr.enabled = true;
@@ -32,7 +32,7 @@ export class Stage {
     this.scene.add(this.inertial);
     this.ground = new THREE.Mesh(
       new THREE.PlaneGeometry(60, 60),
-      new THREE.MeshStandardMaterial({ color: 0x1c2a33, roughness: 1, transparent: true, opacity: 0.9 }),
+      new THREE.MeshBasicMaterial({ color: 0x1c2a33 }),
     );
     this.ground.name = 'ground';
     this.inertial.add(this.ground);

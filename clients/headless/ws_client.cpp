@@ -56,6 +56,7 @@ std::string WsClient::connect(const std::string& host, unsigned short port, cons
       error = "cannot connect to " + host + ":" + std::to_string(port) + ": " + ec.message();
       return;
     }
+    tcp_layer.socket().set_option(tcp::no_delay(true), ec);  // commands leave at once (no Nagle)
     if constexpr (std::is_same_v<std::decay_t<decltype(ws)>, TlsWs>) {
       ws.next_layer().handshake(asio::ssl::stream_base::client, ec);
       if (ec) {

@@ -335,6 +335,10 @@ struct WsServer::Impl {
   void accept() {
     acceptor->async_accept([this](beast::error_code ec, tcp::socket socket) {
       if (ec || shared->stopping) return;
+      // Small frames (commands, state) go out at once: without this Nagle holds a frame until
+      // the peer's delayed ACK, up to 40 ms.
+      beast::error_code nodelay_ec;
+      socket.set_option(tcp::no_delay(true), nodelay_ec);
       if (!shared->tls) {
         std::make_shared<HttpSession<beast::tcp_stream>>(beast::tcp_stream(std::move(socket)), shared)->start();
       } else {

@@ -76,7 +76,7 @@ CAF_TEST(the map publishes a delta of what changed once per period to its subscr
   sched.run();
 }
 
-CAF_TEST(the team loop turns a user_target into a pull toward it and commands every drone) {
+CAF_TEST(the team steps as soon as every drone reported and turns a user_target into a pull and commands) {
   auto planner = sys.spawn(no_planner);
   auto map = sys.spawn(map_actor, MapActorConfig{{}, 0.2});
   TeamActorConfig config;
@@ -87,15 +87,12 @@ CAF_TEST(the team loop turns a user_target into a pull toward it and commands ev
   sim::DroneState a, b;
   a.p = Eigen::Vector3d(0.75, 0, 1);
   b.p = Eigen::Vector3d(-0.75, 0, 1);
-  self->send(team, odom_atom::value, std::size_t{0}, a, 0.0);
-  self->send(team, odom_atom::value, std::size_t{1}, b, 0.0);
   self->send(team, marker_atom::value, std::optional<team::Marker>{team::Marker{Eigen::Vector3d(0, 2, 1), Eigen::Vector3d::Zero()}});
+  self->send(team, odom_atom::value, std::size_t{0}, a, 0.0);
+  CAF_CHECK(frames->of(fb::Message::TeamState).empty());
+  self->send(team, odom_atom::value, std::size_t{1}, b, 0.0);
   sched.run();
-  // Fire timeouts until the team has ticked (the map's period may come first).
-  for (int i = 0; i < 4 && frames->of(fb::Message::TeamState).empty(); ++i) {
-    sched.trigger_timeout();
-    sched.run();
-  }
+  // Every drone has reported: the team stepped at once, without waiting for its timer.
   const auto states = frames->of(fb::Message::TeamState);
   CAF_REQUIRE(!states.empty());
   const auto* t = states.back()->message_as_TeamState();

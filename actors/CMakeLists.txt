@@ -4,6 +4,7 @@ add_subdirectory(admittance)
 add_subdirectory(team)
 add_subdirectory(sim)
 add_subdirectory(session)
+add_subdirectory(drone)
 
 # The actors (CAF): thin wrappers that move messages and time around the cores.
 flockxr_find_caf()

@@ -9,6 +9,7 @@ packages=(
   libyaml-cpp-dev libcli11-dev
   libflatbuffers-dev flatbuffers-compiler
   libcaf-dev libboost1.81-dev libssl-dev
+  cyclonedds-dev cyclonedds-tools
   doctest-dev libbenchmark-dev
 )
 

@@ -72,3 +72,8 @@ doctest_discover_tests(flockxr_frame_queue_tests TEST_PREFIX "net: ")
 add_executable(flockxr_core_actor_tests session/core_actors_test.cpp)
 target_link_libraries(flockxr_core_actor_tests PRIVATE flockxr::actors flockxr_wire_generated flockxr_test_support flockxr::options)
 add_test(NAME "actors: map deltas and the team loop on the test coordinator" COMMAND flockxr_core_actor_tests)
+
+# The drone link's core: sample validation, the inbox (pose pairing, silence), the failsafe.
+add_executable(flockxr_drone_link_tests drone/link_core_test.cpp)
+target_link_libraries(flockxr_drone_link_tests PRIVATE flockxr::drone flockxr_doctest_main flockxr::options)
+doctest_discover_tests(flockxr_drone_link_tests TEST_PREFIX "drone link: ")

@@ -13,6 +13,7 @@ add_library(flockxr_actors
   map/map_actor.cpp
   planner/planner_actor.cpp
   drone/sim_drone_actor.cpp
+  drone/remote_drone_actor.cpp
   team/team_actor.cpp)
 add_library(flockxr::actors ALIAS flockxr_actors)
 target_include_directories(flockxr_actors PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,3 +1,4 @@
 add_subdirectory(common)
 add_subdirectory(experiment)
 add_subdirectory(headless)
+add_subdirectory(dronesim)

@@ -23,6 +23,13 @@ lease:                    # take_control
   stale_after_s: 2.0      # without a keep-alive for this long the lease is freed and the team holds
   status_period_s: 1.0    # every member gets the control status this often (and on every change)
 
+dds:                      # the drone link, for scenario drones with `link: dds` (see docs/DEPLOY.md)
+  domain_id: -1           # DDS domain; -1: CYCLONEDDS_URI's configuration (else 0); --dds-domain overrides
+  lost_after_s: 0.5       # a drone without valid odometry this long is lost (the team goes on); it rejoins
+  max_cloud_points: 200000  # larger clouds are refused and counted
+  max_pose_gap_s: 0.25    # a cloud takes the odometry pose nearest its stamp, at most this far
+  max_speed_mps: 100      # odometry or commands faster than this are refused as corrupt
+
 sessions:                 # one entry per session; each has its own team, map, planner and members
   - name: paper           # clients name it in their hello
     scenario: scenarios/paper.yaml   # relative to this file: world, drones, goal, parameters

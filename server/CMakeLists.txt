@@ -38,10 +38,14 @@ target_link_libraries(flockxr_net PUBLIC flockxr::actors Boost::headers OpenSSL:
 find_package(yaml-cpp REQUIRED)
 add_library(flockxr_server_config config/server_config.cpp)
 target_include_directories(flockxr_server_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(flockxr_server_config PUBLIC flockxr_net flockxr::scenario PRIVATE yaml-cpp flockxr::options)
+target_link_libraries(flockxr_server_config PUBLIC flockxr_net flockxr::scenario flockxr::drone PRIVATE yaml-cpp flockxr::options)
+
+# The DDS drone link.
+add_subdirectory(dds)
 
 find_package(CLI11 REQUIRED)
 add_executable(flockxr-server main.cpp)
 target_compile_definitions(flockxr-server PRIVATE
   FLOCKXR_DEFAULT_SCENARIO="${PROJECT_SOURCE_DIR}/deploy/scenarios/paper.yaml")
-target_link_libraries(flockxr-server PRIVATE flockxr_embedded flockxr_net flockxr_server_config CLI11::CLI11 flockxr::options)
+target_link_libraries(flockxr-server PRIVATE flockxr_embedded flockxr_net flockxr_server_config flockxr_dds_link CLI11::CLI11
+  flockxr::options)

@@ -1,6 +1,8 @@
-// flockxr-server: one session of the paper's scenario with its drones simulated in-process,
-// served over HTTP + WebSocket.
+// flockxr-server: sessions whose drones are simulated in-process or fly over the DDS drone
+// link, served over HTTP + WebSocket.
 #include "config/server_config.hpp"
+#include "dds/dds_link.hpp"
+#include "drone/remote_drone_actor.hpp"
 #include "embedded/embedded_session.hpp"
 #include "net/ws_server.hpp"
 #include "sim/scenario/scenario.hpp"
@@ -28,7 +30,7 @@ int main(int argc, char** argv) {
   using namespace flockxr;
   CLI::App app{"FlockXR server: shared control of simulated drone teams over WebSocket."};
   std::string config_path, scenario_path = FLOCKXR_DEFAULT_SCENARIO, address;
-  int port = -1;
+  int port = -1, dds_domain = -2;
   double run_for_s = 0.0;
   bool self_signed = false;
   app.add_flag("--tls-self-signed", self_signed, "Serve https/wss with a self-signed certificate made at start");
@@ -37,6 +39,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--address", address, "Address to listen on (overrides the configuration)");
   app.add_option("--port", port, "Port, 0 for any free one (overrides the configuration)")->check(CLI::Range(0, 65535));
+  app.add_option("--dds-domain", dds_domain, "DDS domain of the drone link (overrides the configuration)")
+      ->check(CLI::Range(0, 232));
   app.add_option("--run-for", run_for_s, "Stop after this many seconds (0: until SIGINT or SIGTERM)");
   CLI11_PARSE(app, argc, argv);
 
@@ -52,21 +56,56 @@ int main(int argc, char** argv) {
     config.net.tls.enabled = true;
     config.net.tls.self_signed = true;
   }
+  if (dds_domain >= 0) config.dds_domain = dds_domain;
   const char* scheme = config.net.tls.enabled ? "https" : "http";
   const char* ws_scheme = config.net.tls.enabled ? "wss" : "ws";
 
   caf::actor_system_config cfg;
   cfg.set("scheduler.policy", caf::atom("sharing"));  // wakes workers at once: no polling sleeps, less CPU
   caf::actor_system system{cfg};
+  // The DDS link, when a scenario has drones that fly over it.
+  std::unique_ptr<dds::DdsLink> link;
+  std::string link_error;
+  for (const auto& entry : config.sessions)
+    for (const auto& d : entry.scenario.drones)
+      if (d.link == sim::DroneLink::kDds && !link && link_error.empty()) {
+        auto opened = dds::DdsLink::open({config.dds_domain, config.dds_limits});
+        if (auto* why = std::get_if<std::string>(&opened)) link_error = *why;
+        else link = std::move(std::get<std::unique_ptr<dds::DdsLink>>(opened));
+      }
+  if (!link_error.empty()) {
+    std::cerr << "flockxr-server: " << link_error << "\n";
+    return 1;
+  }
+  const server::RemoteDroneSpawner remote = [&](std::size_t index, const sim::DroneSpawn& spawn, caf::actor team,
+                                                caf::actor map) {
+    caf::actor actor;
+    link_error = link->add_drone(spawn.id, [&](dds::CommandSink sink) {
+      actor = system.spawn(actors::remote_drone_actor, actors::RemoteDroneConfig{index, spawn.id, std::move(sink)}, team, map);
+      return actor;
+    });
+    return link_error.empty() ? actor : caf::actor{};
+  };
+
   std::vector<server::EmbeddedSession> sessions;
   std::map<std::string, caf::actor> by_name;
   for (const auto& entry : config.sessions) {
-    sessions.push_back(server::spawn_embedded_session(system, entry.scenario, entry.session));
+    sessions.push_back(server::spawn_embedded_session(system, entry.scenario, entry.session, remote));
     by_name[entry.session.name] = sessions.back().session;
   }
   auto stop_all = [&] {
+    if (link) {
+      link->stop();  // no sample reaches an actor after this
+      std::cout << link->summary() << std::flush;
+    }
     for (const auto& s : sessions) server::stop(s);
   };
+  if (!link_error.empty()) {
+    std::cerr << "flockxr-server: " << link_error << "\n";
+    stop_all();
+    return 1;
+  }
+  if (link) link->start();
 
   server::WsServer web(system, by_name, config.net);
   const auto started = web.start();
@@ -76,9 +115,16 @@ int main(int argc, char** argv) {
     return 1;
   }
   const unsigned short bound = std::get<unsigned short>(started);
-  for (const auto& entry : config.sessions)
-    std::cout << "flockxr-server: session '" << entry.session.name << "' with " << entry.scenario.drones.size()
-              << " simulated drones (" << entry.scenario_path << ")\n";
+  for (const auto& entry : config.sessions) {
+    std::size_t over_dds = 0;
+    for (const auto& d : entry.scenario.drones) over_dds += d.link == sim::DroneLink::kDds;
+    std::cout << "flockxr-server: session '" << entry.session.name << "' with " << entry.scenario.drones.size() - over_dds
+              << " simulated drones and " << over_dds << " over DDS (" << entry.scenario_path << ")\n";
+  }
+  if (link)
+    std::cout << "flockxr-server: DDS drone link on domain "
+              << (config.dds_domain >= 0 ? std::to_string(config.dds_domain) : std::string("of CYCLONEDDS_URI"))
+              << ", topics rt/<drone>/{odom,cloud,cmd}\n";
   std::cout << "flockxr-server: open " << scheme << "://" << config.net.address << ":" << bound << "/  (WebSocket "
             << ws_scheme << "://" << config.net.address << ":" << bound << "/ws, health /healthz)" << std::endl;
 

@@ -77,3 +77,31 @@ add_test(NAME "actors: map deltas and the team loop on the test coordinator" COM
 add_executable(flockxr_drone_link_tests drone/link_core_test.cpp)
 target_link_libraries(flockxr_drone_link_tests PRIVATE flockxr::drone flockxr_doctest_main flockxr::options)
 doctest_discover_tests(flockxr_drone_link_tests TEST_PREFIX "drone link: ")
+
+# The DDS drone link between processes, loopback only (Cyclone bound to 127.0.0.1 without
+# multicast); each test has its own domain id so that parallel tests never meet.
+add_executable(flockxr_dds_bad_samples dds/bad_samples.cpp)
+target_link_libraries(flockxr_dds_bad_samples PRIVATE flockxr::dds flockxr::options)
+set(FLOCKXR_DDS_TEST_ENV "CYCLONEDDS_URI=file://${CMAKE_CURRENT_SOURCE_DIR}/dds/cyclonedds-loopback.xml")
+set(FLOCKXR_SCENARIOS ${PROJECT_SOURCE_DIR}/deploy/scenarios)
+add_test(NAME "dds: flockxr-server and flockxr-dronesim fly the team to the goal"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds/fleet_goal_test.sh $<TARGET_FILE:flockxr-server>
+                 $<TARGET_FILE:flockxr-dronesim> $<TARGET_FILE:flockxr-client> ${FLOCKXR_SCENARIOS} 41)
+add_test(NAME "dds: a killed dronesim's drone is lost within 1 s, the mixed team goes on, a restart rejoins it"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds/kill_rejoin_test.sh $<TARGET_FILE:flockxr-server>
+                 $<TARGET_FILE:flockxr-dronesim> $<TARGET_FILE:flockxr-client> ${FLOCKXR_SCENARIOS} 42)
+add_test(NAME "dds: malformed samples on the domain are refused and counted, the server goes on"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds/bad_samples_test.sh $<TARGET_FILE:flockxr-server>
+                 $<TARGET_FILE:flockxr_dds_bad_samples> $<TARGET_FILE:flockxr-client> ${FLOCKXR_SCENARIOS} 43)
+set_tests_properties(
+  "dds: flockxr-server and flockxr-dronesim fly the team to the goal"
+  "dds: a killed dronesim's drone is lost within 1 s, the mixed team goes on, a restart rejoins it"
+  "dds: malformed samples on the domain are refused and counted, the server goes on"
+  PROPERTIES ENVIRONMENT "${FLOCKXR_DDS_TEST_ENV}" TIMEOUT 180)
+
+# The containers' entry point and configuration, outside a container.
+add_test(NAME "deploy: the entrypoint runs server and fleet from the container configuration; /healthz passes"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deploy/entrypoint_test.sh $<TARGET_FILE:flockxr-server>
+                 $<TARGET_FILE:flockxr-dronesim> ${PROJECT_SOURCE_DIR}/deploy 44)
+set_tests_properties("deploy: the entrypoint runs server and fleet from the container configuration; /healthz passes"
+  PROPERTIES TIMEOUT 90)

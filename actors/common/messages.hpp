@@ -35,6 +35,7 @@ using tick_atom = caf::atom_constant<caf::atom("tick")>;        ///< an actor's 
 using marker_atom = caf::atom_constant<caf::atom("marker")>;    ///< (marker, optional<Marker>): none holds the team
 using final_atom = caf::atom_constant<caf::atom("final")>;      ///< (final, Vector3d): the final goal G
 using odom_atom = caf::atom_constant<caf::atom("odom")>;        ///< (odom, index, DroneState, stamp [s, steady clock])
+using lost_atom = caf::atom_constant<caf::atom("lost")>;        ///< (lost, index): the drone's link fell silent
 using command_atom = caf::atom_constant<caf::atom("command")>;  ///< (command, DroneCommand)
 using cloud_atom = caf::atom_constant<caf::atom("cloud")>;      ///< (cloud, Cloud, Isometry3d)
 using window_atom = caf::atom_constant<caf::atom("window")>;    ///< (window, lo, hi, unknown_free) -> Field

@@ -24,14 +24,6 @@ struct DroneActorState {
   double next_cloud_s = 0.0;
 };
 
-void turn_toward_motion(sim::DroneState& d, double dt) {
-  const Eigen::Vector2d v = d.v.head<2>();
-  if (v.norm() < 0.1) return;
-  constexpr double kYawRate = M_PI / 3.0;
-  const double error = std::remainder(std::atan2(v.y(), v.x()) - d.yaw_rad, 2.0 * M_PI);
-  d.yaw_rad += std::clamp(error, -kYawRate * dt, kYawRate * dt);
-}
-
 }  // namespace
 
 caf::behavior sim_drone_actor(caf::event_based_actor* self, SimDroneConfig config, caf::actor team, caf::actor map) {
@@ -44,7 +36,7 @@ caf::behavior sim_drone_actor(caf::event_based_actor* self, SimDroneConfig confi
         auto& s = *state;
         const double dt = 1.0 / s.config.rate_hz;
         sim::step_drone(s.drone, s.command, s.config.dynamics, dt);
-        turn_toward_motion(s.drone, dt);
+        sim::turn_toward_motion(s.drone, dt);
         s.clock_s += dt;
         const double stamp = std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
         self->send(team, odom_atom::value, s.config.index, s.drone, stamp);

@@ -63,6 +63,10 @@ caf::behavior team_actor(caf::event_based_actor* self, TeamActorConfig config, c
         slot.last_seen_s = state->clock_s;
         slot.stamp_s = stamp_s;
       },
+      [=](lost_atom, std::size_t index) {
+        // The link saw the drone fall silent: out of the team now, not after drone_timeout_s.
+        if (index < state->slots.size()) state->slots[index].last_seen_s = -1e9;
+      },
       [=](subscribe_atom, const caf::actor& session) { state->session = session; },
       [=](marker_atom, const std::optional<team::Marker>& marker) { state->marker = marker; },
       [=](final_atom, const Eigen::Vector3d& goal) {

@@ -25,7 +25,9 @@ struct TeamActorConfig {
 /// drone's latest odometry, the operator's marker (none: hold) and the goal; every tick it
 /// runs the ControlLoop core and commands each drone; it asks the planner for a new plan on the
 /// replan period and early when the pull changes, and publishes TeamState and PlanPath frames
-/// (encoded once) to the session that subscribed with (subscribe, session).
+/// (encoded once) to the session that subscribed with (subscribe, session). A drone is out of
+/// the team (and shown lost) after drone_timeout_s without odometry, or at once on
+/// (lost, index) from its link; its next odometry brings it back.
 caf::behavior team_actor(caf::event_based_actor* self, TeamActorConfig config, caf::actor planner, caf::actor map);
 
 }  // namespace flockxr::actors

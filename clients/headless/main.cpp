@@ -46,7 +46,7 @@ session::Role role_of(const std::string& s) {
 int main(int argc, char** argv) {
   CLI::App app{"Headless FlockXR client: join a session, watch, take control, play a scripted marker."};
   std::string host = "127.0.0.1", session_name = "paper", role = "spectator", token, name = "flockxr-client";
-  std::string script_path, record_path;
+  std::string script_path, record_path, drones_path;
   int port = 8080;
   double duration_s = 30.0;
   bool take_control = false, quiet = false, tls = false;
@@ -60,6 +60,8 @@ int main(int argc, char** argv) {
   app.add_flag("--take-control", take_control, "Acquire control and keep it alive");
   app.add_option("--script", script_path, "Scenario file whose operator script drives the marker (implies --take-control)");
   app.add_option("--record", record_path, "CSV file for the team's state");
+  app.add_option("--record-drones", drones_path,
+                 "CSV file with every drone of every TeamState: arrival wall clock, age of its newest drone sample, lost");
   app.add_option("--duration", duration_s, "Seconds to stay (the script also ends at the scenario's goal)")->capture_default_str();
   app.add_flag("--quiet", quiet, "Print only the summary");
   app.add_flag("--tls", tls, "wss:// (the server's certificate is not verified)");
@@ -83,6 +85,19 @@ int main(int argc, char** argv) {
       return 2;
     }
     record << "t_s,bar_x,bar_y,bar_z,pc_x,pc_y,pc_z,user_force_n,marker_x,marker_y,marker_z\n";
+  }
+
+  std::ofstream drones_csv;
+  if (!drones_path.empty()) {
+    drones_csv.open(drones_path);
+    if (!drones_csv) {
+      std::cerr << "flockxr-client: cannot write " << drones_path << "\n";
+      return 2;
+    }
+    // wall_s: arrival [s, system clock]; age_ms: arrival minus the team state's newest drone
+    // sample stamp (both on this machine's monotonic clock) [ms].
+    drones_csv << "wall_s,time_s,age_ms,id,x,y,z,lost\n";
+    drones_csv.precision(15);
   }
 
   client::WsClient ws;
@@ -155,6 +170,16 @@ int main(int argc, char** argv) {
             marker = person->update(dt, bar, plan_point(plan, bar, person->current_lead_m()));
             ws.send(protocol::UserTarget{epoch, marker, person->velocity()});
             reached = (bar - scenario->goal).norm() <= scenario->loop.goal_tolerance_m;
+          }
+          if (drones_csv && t->drones()) {
+            const double wall = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+            const double age_ms =
+                1e3 * (std::chrono::duration<double>(Clock::now().time_since_epoch()).count() - t->stamp_s());
+            for (const auto* d : *t->drones()) {
+              const auto p = vec(d->position());
+              drones_csv << wall << "," << t->time_s() << "," << age_ms << "," << (d->drone_id() ? d->drone_id()->str() : "")
+                         << "," << p.x() << "," << p.y() << "," << p.z() << "," << (d->lost() ? 1 : 0) << "\n";
+            }
           }
           if (record) {
             const auto pc = vec(t->migration_point());

@@ -7,6 +7,7 @@ name: paper
 goal: [5.5, -0.1, 1.0]          # final goal G at flight height [m]
 
 drones:                          # an equilateral triangle of side 1.5 m (= d_ref) around the origin
+                                 # link: sim (default: simulated in the server) or dds (over DDS)
   - {id: drone0, position: [0.87, 0.0, 1.0], yaw_deg: 0}
   - {id: drone1, position: [-0.43, 0.75, 1.0], yaw_deg: 0}
   - {id: drone2, position: [-0.43, -0.75, 1.0], yaw_deg: 0}

@@ -84,6 +84,22 @@ ServerConfig parse(const YAML::Node& root_node, const std::filesystem::path& fol
     config::require_positive(s, "status_period_s", status);
     s.finish();
   }
+  {
+    Section s(root.get("dds"), "dds");
+    s.read("domain_id", out.dds_domain);
+    if (out.dds_domain > 232) s.fail("domain_id", "must be at most 232 (negative: CYCLONEDDS_URI's domain)");
+    auto& l = out.dds_limits;
+    s.read("lost_after_s", l.lost_after_s);
+    s.read("max_cloud_points", l.max_cloud_points);
+    s.read("max_pose_gap_s", l.max_pose_gap_s);
+    s.read("max_speed_mps", l.max_speed_mps);
+    config::require_positive(s, "lost_after_s", l.lost_after_s);
+    config::require_positive(s, "max_pose_gap_s", l.max_pose_gap_s);
+    config::require_positive(s, "max_speed_mps", l.max_speed_mps);
+    if (l.max_cloud_points == 0) s.fail("max_cloud_points", "must be > 0");
+    s.finish();
+  }
+  std::set<std::string> dds_ids;
   const auto list = root.require("sessions");
   if (!list.IsSequence() || list.size() == 0) root.fail("sessions", "expected a non-empty list");
   std::set<std::string> names;
@@ -115,6 +131,9 @@ ServerConfig parse(const YAML::Node& root_node, const std::filesystem::path& fol
     if (!loaded.scenario) throw ConfigError("sessions[" + std::to_string(i) + "].scenario: " + loaded.error);
     e.scenario_path = scenario.string();
     e.scenario = std::move(*loaded.scenario);
+    for (const auto& d : e.scenario.drones)
+      if (d.link == sim::DroneLink::kDds && !dds_ids.insert(d.id).second)
+        throw ConfigError("sessions[" + std::to_string(i) + "]: the DDS drone '" + d.id + "' is in another session too");
     out.sessions.push_back(std::move(e));
   }
   root.finish();

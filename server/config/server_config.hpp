@@ -1,5 +1,6 @@
 #pragma once
 
+#include "drone/core/link_codec.hpp"
 #include "net/ws_server.hpp"
 #include "session/session_actor.hpp"
 #include "sim/scenario/scenario.hpp"
@@ -20,12 +21,16 @@ struct SessionEntry {
 /// Everything flockxr-server runs with (deploy/server.yaml documents each key).
 struct ServerConfig {
   NetConfig net;
+  /// The DDS drone link (used when a scenario has `link: dds` drones).
+  int dds_domain = -1;  ///< negative: the domain of CYCLONEDDS_URI's configuration (else 0)
+  drone::LinkLimits dds_limits;
   std::vector<SessionEntry> sessions;
 };
 
 /// Reads a server configuration; the error names the key and the line. Scenario paths are
 /// relative to the configuration file. Tokens may also come from the environment:
-/// FLOCKXR_<SESSION>_<ROLE>_TOKEN (upper case) overrides the file.
+/// FLOCKXR_<SESSION>_<ROLE>_TOKEN (upper case) overrides the file. A DDS drone's id names its
+/// topics, so it must be unique across sessions.
 struct ServerConfigResult {
   std::optional<ServerConfig> config;
   std::string error;

@@ -16,7 +16,7 @@ std::vector<caf::actor> EmbeddedSession::all() const {
 }
 
 EmbeddedSession spawn_embedded_session(caf::actor_system& system, const sim::Scenario& sc,
-                                       actors::SessionConfig session_config) {
+                                       actors::SessionConfig session_config, const RemoteDroneSpawner& remote) {
   EmbeddedSession s;
   s.map = system.spawn(actors::map_actor, actors::MapActorConfig{sc.map, 0.2});
   s.planner = system.spawn(actors::planner_actor, sc.planner, s.map);
@@ -36,6 +36,11 @@ EmbeddedSession spawn_embedded_session(caf::actor_system& system, const sim::Sce
 
   const auto world = std::make_shared<const sim::World>(sc.world);
   for (std::size_t i = 0; i < sc.drones.size(); ++i) {
+    if (sc.drones[i].link != sim::DroneLink::kSim) {
+      if (!remote) continue;
+      if (auto actor = remote(i, sc.drones[i], s.team, s.map)) s.drones.push_back(std::move(actor));
+      continue;
+    }
     actors::SimDroneConfig d;
     d.index = i;
     d.id = sc.drones[i].id;

@@ -5,6 +5,7 @@
 
 #include <caf/all.hpp>
 
+#include <functional>
 #include <vector>
 
 namespace flockxr::server {
@@ -21,10 +22,17 @@ struct EmbeddedSession {
   std::vector<caf::actor> all() const;
 };
 
-/// Spawns the map, planner, team, session and one simulated drone per spawn of `scenario`
-/// (their sensors see the scenario's world and feed the map) and wires them together.
+/// Makes the actor of a drone that does not fly in-process (`link: dds`): called with its
+/// slot in the team, its spawn, the team and the map; returns the actor (or an invalid one
+/// when it cannot, and the drone stays lost).
+using RemoteDroneSpawner =
+    std::function<caf::actor(std::size_t index, const sim::DroneSpawn& spawn, caf::actor team, caf::actor map)>;
+
+/// Spawns the map, planner, team, session and one simulated drone per `link: sim` spawn of
+/// `scenario` (their sensors see the scenario's world and feed the map) and wires them
+/// together; `link: dds` drones come from `remote` (without it they stay lost).
 EmbeddedSession spawn_embedded_session(caf::actor_system& system, const sim::Scenario& scenario,
-                                       actors::SessionConfig session_config);
+                                       actors::SessionConfig session_config, const RemoteDroneSpawner& remote = {});
 
 /// Sends every actor of `s` an exit (their timers re-arm forever otherwise).
 void stop(const EmbeddedSession& s);

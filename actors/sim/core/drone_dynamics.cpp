@@ -1,5 +1,6 @@
 #include "sim/core/drone_dynamics.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace flockxr::sim {
@@ -19,6 +20,14 @@ void step_drone(DroneState& s, const DroneCommand& command, const DroneDynamicsC
   s.a += (1.0 - std::exp(-dt / c.response_time_s)) * (demanded - s.a);
   s.v = clamp_norm(s.v + s.a * dt, c.max_speed_mps);
   s.p += s.v * dt;
+}
+
+void turn_toward_motion(DroneState& d, double dt_s) {
+  const Eigen::Vector2d v = d.v.head<2>();
+  if (v.norm() < 0.1) return;
+  constexpr double kYawRate = M_PI / 3.0;
+  const double error = std::remainder(std::atan2(v.y(), v.x()) - d.yaw_rad, 2.0 * M_PI);
+  d.yaw_rad += std::clamp(error, -kYawRate * dt_s, kYawRate * dt_s);
 }
 
 }  // namespace flockxr::sim

@@ -35,4 +35,8 @@ struct DroneCommand {
 /// any step. Non-finite commands are ignored (the drone hovers: command = its own position).
 void step_drone(DroneState& state, const DroneCommand& command, const DroneDynamicsConfig& config, double dt_s);
 
+/// Turns the heading (and so the camera) toward the horizontal velocity at pi/3 rad/s when
+/// the drone moves faster than 0.1 m/s; `dt_s` [s].
+void turn_toward_motion(DroneState& state, double dt_s);
+
 }  // namespace flockxr::sim

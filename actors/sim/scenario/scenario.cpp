@@ -64,6 +64,13 @@ void read_drones(const YAML::Node& list, Section& parent, std::vector<DroneSpawn
     d.read("yaw_deg", yaw_deg);
     spawn.yaw_rad = yaw_deg * M_PI / 180.0;
     if (!ids.insert(spawn.id).second) d.fail("id", "'" + spawn.id + "' is used twice");
+    std::string link = "sim";
+    d.read("link", link);
+    if (link == "dds") spawn.link = DroneLink::kDds;
+    else if (link != "sim") d.fail("link", "expected sim or dds");
+    if (spawn.link == DroneLink::kDds &&
+        (spawn.id.empty() || spawn.id.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_") != std::string::npos))
+      d.fail("id", "a DDS drone's id names its topics rt/<id>/...: letters, digits and _ only");
     d.finish();
     drones.push_back(spawn);
   }

@@ -16,9 +16,14 @@
 
 namespace flockxr::sim {
 
+/// How a drone reaches the server: simulated inside it, or over the DDS drone link
+/// (flockxr-dronesim or a real drone publishing rt/<id>/odom and rt/<id>/cloud).
+enum class DroneLink { kSim, kDds };
+
 /// Where a drone takes off.
 struct DroneSpawn {
   std::string id;
+  DroneLink link = DroneLink::kSim;  ///< `link: sim | dds`
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< [m]
   double yaw_rad = 0.0;
 };

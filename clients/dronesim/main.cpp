@@ -1,0 +1,100 @@
+// flockxr-dronesim: N simulated drones on the DDS drone link, from the simulation core and
+// the same scenario files as the server. Each publishes rt/<id>/odom (nav_msgs/Odometry) and
+// rt/<id>/cloud (sensor_msgs/PointCloud2), follows rt/<id>/cmd
+// (trajectory_msgs/MultiDOFJointTrajectory) and hovers when commands stop.
+#include "fleet.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <csignal>
+#include <ctime>
+#include <iostream>
+#include <sstream>
+
+namespace {
+std::atomic<bool> g_stop{false};
+void on_signal(int) { g_stop = true; }
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  for (std::string item; std::getline(in, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace flockxr;
+  CLI::App app{"FlockXR drone simulator: simulated drones over DDS (ROS 2 topics rt/<drone>/odom, cloud, cmd)."};
+  std::string scenario_path, world_path, drone_list;
+  bool all = false, quiet = false;
+  int domain = -1;
+  double failsafe_s = 0.5, run_for_s = 0.0;
+  app.add_option("--scenario", scenario_path, "Scenario file (drones, dynamics, sensor, world, rate)")->required();
+  app.add_option("--drones", drone_list, "Comma-separated drone ids to simulate (default: the scenario's `link: dds` drones)");
+  app.add_flag("--all", all, "Simulate every drone of the scenario");
+  app.add_option("--world", world_path, "Take the world the cameras see from this scenario file instead");
+  app.add_option("--domain", domain, "DDS domain (default: CYCLONEDDS_URI's, else 0)")->check(CLI::Range(0, 232));
+  app.add_option("--failsafe-timeout", failsafe_s, "Hover when commands stop for this long [s]")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--run-for", run_for_s, "Stop after this many seconds (0: until SIGINT or SIGTERM)");
+  app.add_flag("--quiet", quiet, "Print only the summary");
+  CLI11_PARSE(app, argc, argv);
+
+  auto loaded = sim::load_scenario(scenario_path);
+  if (!loaded.scenario) {
+    std::cerr << "flockxr-dronesim: " << loaded.error << "\n";
+    return 2;
+  }
+  dronesim::FleetConfig config;
+  config.scenario = std::move(*loaded.scenario);
+  config.world = config.scenario.world;
+  config.domain = domain;
+  config.failsafe_timeout_s = failsafe_s;
+  config.verbose = !quiet;
+  if (!world_path.empty()) {
+    auto other = sim::load_scenario(world_path);
+    if (!other.scenario) {
+      std::cerr << "flockxr-dronesim: " << other.error << "\n";
+      return 2;
+    }
+    config.world = other.scenario->world;
+  }
+  const auto& spawns = config.scenario.drones;
+  const auto wanted = split(drone_list);
+  for (const auto& id : wanted)
+    if (std::none_of(spawns.begin(), spawns.end(), [&](const sim::DroneSpawn& s) { return s.id == id; })) {
+      std::cerr << "flockxr-dronesim: --drones: '" << id << "' is not a drone of " << scenario_path << "\n";
+      return 2;
+    }
+  for (std::size_t i = 0; i < spawns.size(); ++i) {
+    const bool chosen = !wanted.empty() ? std::find(wanted.begin(), wanted.end(), spawns[i].id) != wanted.end()
+                                        : all || spawns[i].link == sim::DroneLink::kDds;
+    if (chosen) config.drones.push_back(i);
+  }
+  if (config.drones.empty()) {
+    std::cerr << "flockxr-dronesim: no drone to simulate (the scenario has no `link: dds` drone; use --drones or --all)\n";
+    return 2;
+  }
+
+  auto opened = dronesim::Fleet::open(config);
+  if (auto* why = std::get_if<std::string>(&opened)) {
+    std::cerr << "flockxr-dronesim: " << *why << "\n";
+    return 1;
+  }
+  auto& fleet = *std::get<std::unique_ptr<dronesim::Fleet>>(opened);
+  std::cout << "flockxr-dronesim: " << config.drones.size() << " drones (";
+  for (std::size_t k = 0; k < config.drones.size(); ++k) std::cout << (k ? ", " : "") << spawns[config.drones[k]].id;
+  std::cout << ") at " << config.scenario.loop.control_rate_hz << " Hz, clouds at " << config.scenario.sensor.rate_hz
+            << " Hz, failsafe after " << failsafe_s << " s" << std::endl;
+
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  const std::clock_t cpu0 = std::clock();
+  fleet.run(g_stop, run_for_s);
+  std::cout << fleet.summary();
+  std::cout << "flockxr-dronesim: CPU " << static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC << " s" << std::endl;
+  return 0;
+}

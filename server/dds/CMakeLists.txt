@@ -1,0 +1,22 @@
+# The drone link over Cyclone DDS (C API). schema/drone_link.idl is compiled by idlc into the
+# build directory and wrapped in one STATIC library (idlc_generate's INTERFACE target would
+# compile the generated .c into every consumer).
+enable_language(C)
+find_package(CycloneDDS REQUIRED)
+idlc_generate(TARGET flockxr_dds_idl FILES ${PROJECT_SOURCE_DIR}/schema/drone_link.idl WARNINGS no-implicit-extensibility)
+add_library(flockxr_dds_types STATIC ${CMAKE_CURRENT_BINARY_DIR}/drone_link.c)
+add_dependencies(flockxr_dds_types flockxr_dds_idl)
+set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/drone_link.c PROPERTIES GENERATED TRUE)
+target_include_directories(flockxr_dds_types PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(flockxr_dds_types PUBLIC CycloneDDS::ddsc)
+
+# What the server and the drones share: participants, QoS, topics, and the copies between the
+# ROS 2 messages and the link core's views.
+add_library(flockxr_dds participant.cpp wire.cpp)
+add_library(flockxr::dds ALIAS flockxr_dds)
+target_include_directories(flockxr_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(flockxr_dds PUBLIC flockxr_dds_types flockxr::drone PRIVATE flockxr::options)
+
+# The server's side: readers, watchdog and command writers, handing samples to drone actors.
+add_library(flockxr_dds_link dds_link.cpp)
+target_link_libraries(flockxr_dds_link PUBLIC flockxr::dds flockxr::actors PRIVATE flockxr::options)

@@ -1,0 +1,67 @@
+#include "dds/participant.hpp"
+
+#include <memory>
+
+namespace flockxr::dds {
+namespace {
+
+struct QosDeleter {
+  void operator()(dds_qos_t* q) const { dds_delete_qos(q); }
+};
+using Qos = std::unique_ptr<dds_qos_t, QosDeleter>;
+
+Qos profile_qos(Profile profile) {
+  Qos q(dds_create_qos());
+  if (profile == Profile::kSensorData) {
+    dds_qset_reliability(q.get(), DDS_RELIABILITY_BEST_EFFORT, 0);
+    dds_qset_history(q.get(), DDS_HISTORY_KEEP_LAST, 5);
+  } else {
+    // A short blocking time: a writer never holds a CAF worker for long.
+    dds_qset_reliability(q.get(), DDS_RELIABILITY_RELIABLE, DDS_MSECS(2));
+    dds_qset_history(q.get(), DDS_HISTORY_KEEP_LAST, 10);
+  }
+  dds_qset_durability(q.get(), DDS_DURABILITY_VOLATILE);
+  return q;
+}
+
+dds_entity_t topic(dds_entity_t participant, const dds_topic_descriptor_t& type, const std::string& name) {
+  // Topics are created without QoS: ROS 2 puts the QoS on readers and writers.
+  return dds_create_topic(participant, &type, name.c_str(), nullptr, nullptr);
+}
+
+}  // namespace
+
+std::variant<Entity, std::string> make_participant(int domain) {
+  Qos q(dds_create_qos());
+  static constexpr char kUserData[] = "enclave=/;";
+  dds_qset_userdata(q.get(), kUserData, sizeof kUserData - 1);
+  const dds_entity_t p = dds_create_participant(domain < 0 ? DDS_DOMAIN_DEFAULT : static_cast<dds_domainid_t>(domain), q.get(), nullptr);
+  if (p < 0) return std::string("cannot create a DDS participant: ") + dds_strretcode(p);
+  return Entity(p);
+}
+
+std::string topic_name(std::string_view drone, std::string_view leaf) {
+  std::string s = "rt/";
+  s += drone;
+  s += '/';
+  s += leaf;
+  return s;
+}
+
+dds_entity_t make_reader(dds_entity_t participant, const dds_topic_descriptor_t& type, const std::string& name,
+                         Profile profile) {
+  const dds_entity_t t = topic(participant, type, name);
+  if (t < 0) return t;
+  return dds_create_reader(participant, t, profile_qos(profile).get(), nullptr);
+}
+
+dds_entity_t make_writer(dds_entity_t participant, const dds_topic_descriptor_t& type, const std::string& name,
+                         Profile profile) {
+  const dds_entity_t t = topic(participant, type, name);
+  if (t < 0) return t;
+  return dds_create_writer(participant, t, profile_qos(profile).get(), nullptr);
+}
+
+double wall_now_s() { return static_cast<double>(dds_time()) * 1e-9; }
+
+}  // namespace flockxr::dds

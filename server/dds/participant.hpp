@@ -1,0 +1,60 @@
+#pragma once
+
+// Cyclone DDS entities as FlockXR uses them: a participant that a ROS 2 graph recognises,
+// ROS 2's QoS profiles and topic names.
+
+#include <dds/dds.h>
+
+#include <string>
+#include <string_view>
+#include <utility>
+#include <variant>
+
+namespace flockxr::dds {
+
+/// An owned Cyclone DDS entity; deleting it deletes its children (readers, writers, ...).
+class Entity {
+ public:
+  Entity() = default;
+  explicit Entity(dds_entity_t handle) : handle_(handle) {}
+  Entity(Entity&& o) noexcept : handle_(std::exchange(o.handle_, 0)) {}
+  Entity& operator=(Entity&& o) noexcept {
+    if (this != &o) reset(), handle_ = std::exchange(o.handle_, 0);
+    return *this;
+  }
+  Entity(const Entity&) = delete;
+  Entity& operator=(const Entity&) = delete;
+  ~Entity() { reset(); }
+
+  dds_entity_t get() const { return handle_; }
+  void reset() {
+    if (handle_ > 0) dds_delete(handle_);
+    handle_ = 0;
+  }
+
+ private:
+  dds_entity_t handle_ = 0;
+};
+
+/// ROS 2's QoS profiles: sensor data (best effort, keep last 5) for odometry and clouds,
+/// the default (reliable, keep last 10) for commands.
+enum class Profile { kSensorData, kDefault };
+
+/// A participant in `domain` (negative: the domain of CYCLONEDDS_URI's configuration, else 0)
+/// with USER_DATA "enclave=/;" as rmw_cyclonedds sets it; or the reason it failed.
+std::variant<Entity, std::string> make_participant(int domain);
+
+/// "rt/<drone>/<leaf>": the ROS 2 topic /<drone>/<leaf>.
+std::string topic_name(std::string_view drone, std::string_view leaf);
+
+/// A reader or writer of `type` on `topic` with `profile`; a negative handle on failure
+/// (dds_strretcode tells why). The topic is created on the participant if needed.
+dds_entity_t make_reader(dds_entity_t participant, const dds_topic_descriptor_t& type, const std::string& topic,
+                         Profile profile);
+dds_entity_t make_writer(dds_entity_t participant, const dds_topic_descriptor_t& type, const std::string& topic,
+                         Profile profile);
+
+/// The wall clock as DDS stamps it [s].
+double wall_now_s();
+
+}  // namespace flockxr::dds

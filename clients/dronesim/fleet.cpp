@@ -80,7 +80,7 @@ void Fleet::take_commands(Drone& d, double now_s) {
   }
 }
 
-void Fleet::step(double dt_s, double now_s, bool clouds) {
+void Fleet::step(double dt_s, double now_s) {
   const double wall = dds::wall_now_s();
   for (auto& dp : drones_) {
     Drone& d = *dp;
@@ -93,23 +93,30 @@ void Fleet::step(double dt_s, double now_s, bool clouds) {
     sim::turn_toward_motion(d.state, dt_s);
     dds_write(d.odom, &d.odom_out.set(drone::encode_odometry(d.state, wall)));
     ++d.counters.odometry;
-    if (clouds) {
-      Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-      T.translate(d.state.p);
-      T.rotate(Eigen::AngleAxisd(d.state.yaw_rad, Eigen::Vector3d::UnitZ()));
-      const auto points = d.sensor.scan(config_.world, T, d.rng);
-      dds_write(d.cloud, &d.cloud_out.set(points, wall));  // stamped like the odometry of this pose
-      ++d.counters.clouds;
-    }
+  }
+  // Every odometry first: the ray casting must not delay the next drone's state. Each drone
+  // has its own cloud phase, so that the fleet's scans spread over the sensor period.
+  const double period = 1.0 / config_.scenario.sensor.rate_hz;
+  for (auto& dp : drones_) {
+    Drone& d = *dp;
+    if (now_s < d.next_cloud_s) continue;
+    d.next_cloud_s = std::max(d.next_cloud_s + period, now_s - period);
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.translate(d.state.p);
+    T.rotate(Eigen::AngleAxisd(d.state.yaw_rad, Eigen::Vector3d::UnitZ()));
+    const auto points = d.sensor.scan(config_.world, T, d.rng);
+    dds_write(d.cloud, &d.cloud_out.set(points, wall));  // stamped like the odometry of this pose
+    ++d.counters.clouds;
   }
 }
 
 void Fleet::run(const std::atomic<bool>& stop, double run_for_s) {
   const double dt = 1.0 / config_.scenario.loop.control_rate_hz;
-  const double cloud_period = 1.0 / config_.scenario.sensor.rate_hz;
   std::vector<dds_attach_t> triggered(drones_.size() + 1);
   const double start = steady_s();
-  double next_tick = start, next_cloud = start;
+  double next_tick = start;
+  for (std::size_t k = 0; k < drones_.size(); ++k)
+    drones_[k]->next_cloud_s = start + static_cast<double>(k) / static_cast<double>(drones_.size()) / config_.scenario.sensor.rate_hz;
   while (!stop && (run_for_s <= 0.0 || steady_s() - start < run_for_s)) {
     const double wait = next_tick - steady_s();
     if (wait > 0.0) {
@@ -119,10 +126,7 @@ void Fleet::run(const std::atomic<bool>& stop, double run_for_s) {
       for (dds_return_t k = 0; k < n; ++k) take_commands(*drones_[static_cast<std::size_t>(triggered[static_cast<std::size_t>(k)])], now);
       if (now < next_tick) continue;
     }
-    const double now = steady_s();
-    const bool clouds = now >= next_cloud;
-    if (clouds) next_cloud = std::max(next_cloud + cloud_period, now - cloud_period);
-    step(dt, now, clouds);
+    step(dt, steady_s());
     // A late tick is not caught up with a burst: the next one is a period after this one.
     next_tick = std::max(next_tick + dt, steady_s() - dt);
   }

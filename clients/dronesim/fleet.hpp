@@ -30,7 +30,7 @@ struct FleetConfig {
 /// N simulated drones on the DDS drone link, as real ones would be: each integrates its
 /// dynamics at the scenario's control rate toward its newest valid command (or hovers on its
 /// failsafe), publishes rt/<id>/odom every step and its depth cloud rt/<id>/cloud at the
-/// sensor's rate, and reads rt/<id>/cmd. One thread: commands are taken as they arrive
+/// sensor's rate (each drone on its own phase), and reads rt/<id>/cmd. One thread: commands are taken as they arrive
 /// (waitset), the drones step on a fixed period between them.
 class Fleet {
  public:
@@ -56,11 +56,12 @@ class Fleet {
     drone::LinkCounters counters;
     std::vector<double> latency_ms;
     bool was_engaged = true;
+    double next_cloud_s = 0.0;  ///< steady clock [s]
   };
 
   Fleet(FleetConfig config, dds::Entity participant);
   void take_commands(Drone& d, double now_s);
-  void step(double dt_s, double now_s, bool clouds);
+  void step(double dt_s, double now_s);
 
   FleetConfig config_;
   dds::Entity participant_;

@@ -19,6 +19,9 @@ stop_process "$sim_pid"
 stop_process "$server_pid"
 cat "$work/server.log" | grep "^dds:" || true
 grep -q "drone 'drone0': odometry [1-9][0-9]*, clouds [1-9]" "$work/server.log"
-if grep -qE "refused [1-9]" "$work/server.log"; then echo "valid samples were refused"; exit 1; fi
+# A cloud that arrives before the drone's first odometry has no pose (no_pose); nothing else is refused.
+if grep -E "^dds: drone .*refused [1-9]" "$work/server.log" | grep -vqE "refused ([0-9]+) \(no_pose \1\)$"; then
+  echo "valid samples were refused"; exit 1
+fi
 grep -q "command latency" "$work/dronesim.1.log"
 echo "fleet-goal: 1 passed, 0 failed"

@@ -36,7 +36,7 @@ caf::behavior sim_drone_actor(caf::event_based_actor* self, SimDroneConfig confi
         auto& s = *state;
         const double dt = 1.0 / s.config.rate_hz;
         sim::step_drone(s.drone, s.command, s.config.dynamics, dt);
-        sim::turn_toward_motion(s.drone, dt);
+        sim::yaw_toward_velocity(s.drone, dt);
         s.clock_s += dt;
         const double stamp = std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
         self->send(team, odom_atom::value, s.config.index, s.drone, stamp);

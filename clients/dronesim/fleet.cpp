@@ -90,7 +90,7 @@ void Fleet::step(double dt_s, double now_s) {
                   config_.failsafe_timeout_s, command.p.x(), command.p.y(), command.p.z());
     d.was_engaged = d.failsafe.engaged();
     sim::step_drone(d.state, command, config_.scenario.dynamics, dt_s);
-    sim::turn_toward_motion(d.state, dt_s);
+    sim::yaw_toward_velocity(d.state, dt_s);
     dds_write(d.odom, &d.odom_out.set(drone::encode_odometry(d.state, wall)));
     ++d.counters.odometry;
   }

@@ -45,4 +45,6 @@ back=$(awk -F, -v r="$restarted" '$4=="drone0" && $1>r && $8==0' "$csv" | wc -l)
 [ "$back" -gt 0 ] || { echo "drone0 did not rejoin in the browsers' view"; exit 1; }
 stop_process "$sim_pid"
 stop_process "$server_pid"
+# The map was fused from both: drone0's clouds came over DDS (the others' in-process).
+grep -qE "drone 'drone0': odometry [1-9][0-9]*, clouds [1-9]" "$work/server.log" || { cat "$work/server.log"; exit 1; }
 echo "kill-rejoin: 1 passed, 0 failed"

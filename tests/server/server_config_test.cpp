@@ -52,3 +52,21 @@ TEST_CASE("server configuration errors name the key; tokens come from the enviro
   CHECK(r.config->sessions[0].session.tokens.at(session::Role::kOperator) == "from-env");
   std::filesystem::remove(std::filesystem::temp_directory_path() / "flockxr_server_config_test.yaml");
 }
+
+TEST_CASE("the dds section sets the drone link's limits; a DDS drone in two sessions is refused") {
+  const std::string mixed = FLOCKXR_SOURCE_DIR "/deploy/scenarios/mixed.yaml";
+  auto r = server::load_server_config(write_config("dds: {domain_id: 7, lost_after_s: 0.3, max_cloud_points: 5000}\n"
+                                                   "sessions: [{name: a, scenario: " + mixed + "}]\n"));
+  REQUIRE_MESSAGE(r.config.has_value(), r.error);
+  CHECK(r.config->dds_domain == 7);
+  CHECK(r.config->dds_limits.lost_after_s == 0.3);
+  CHECK(r.config->dds_limits.max_cloud_points == 5000);
+  CHECK(r.config->sessions[0].scenario.drones[0].link == sim::DroneLink::kDds);
+  CHECK(r.config->sessions[0].scenario.drones[1].link == sim::DroneLink::kSim);
+  r = server::load_server_config(write_config("dds: {lost_after_s: 0}\nsessions: [{name: a, scenario: PAPER}]\n"));
+  CHECK(r.error.find("dds.lost_after_s: must be > 0") != std::string::npos);
+  r = server::load_server_config(
+      write_config("sessions: [{name: a, scenario: " + mixed + "}, {name: b, scenario: " + mixed + "}]\n"));
+  CHECK(r.error.find("the DDS drone 'drone0' is in another session too") != std::string::npos);
+  std::filesystem::remove(std::filesystem::temp_directory_path() / "flockxr_server_config_test.yaml");
+}

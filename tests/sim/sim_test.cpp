@@ -119,6 +119,17 @@ TEST_CASE("the paper's scenario file loads with its parameters") {
   CHECK_FALSE(s.operator_script.steps.empty());
 }
 
+TEST_CASE("a drone's link is sim by default or dds; a DDS drone's id must name topics") {
+  auto r = parse_scenario("goal: [1, 2, 3]\ndrones: [{id: a, position: [0, 0, 1]}, {id: b, position: [1, 0, 1], link: dds}]\n");
+  REQUIRE_MESSAGE(r.scenario.has_value(), r.error);
+  CHECK(r.scenario->drones[0].link == DroneLink::kSim);
+  CHECK(r.scenario->drones[1].link == DroneLink::kDds);
+  r = parse_scenario("goal: [1, 2, 3]\ndrones: [{position: [0, 0, 1], link: radio}]\n");
+  CHECK(r.error.find("drones[0].link: expected sim or dds") != std::string::npos);
+  r = parse_scenario("goal: [1, 2, 3]\ndrones: [{id: a/b, position: [0, 0, 1], link: dds}]\n");
+  CHECK(r.error.find("drones[0].id: a DDS drone's id names its topics") != std::string::npos);
+}
+
 TEST_CASE("scenario errors name the key and the reason") {
   auto r = parse_scenario("goal: [1, 2, 3]\ndrones: [{position: [0, 0, 1]}]\nplanner: {v_max_mps: fast}\n");
   CHECK_FALSE(r.scenario);

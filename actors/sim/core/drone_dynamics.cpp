@@ -22,7 +22,7 @@ void step_drone(DroneState& s, const DroneCommand& command, const DroneDynamicsC
   s.p += s.v * dt;
 }
 
-void turn_toward_motion(DroneState& d, double dt_s) {
+void yaw_toward_velocity(DroneState& d, double dt_s) {
   const Eigen::Vector2d v = d.v.head<2>();
   if (v.norm() < 0.1) return;
   constexpr double kYawRate = M_PI / 3.0;

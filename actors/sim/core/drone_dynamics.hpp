@@ -37,6 +37,6 @@ void step_drone(DroneState& state, const DroneCommand& command, const DroneDynam
 
 /// Turns the heading (and so the camera) toward the horizontal velocity at pi/3 rad/s when
 /// the drone moves faster than 0.1 m/s; `dt_s` [s].
-void turn_toward_motion(DroneState& state, double dt_s);
+void yaw_toward_velocity(DroneState& state, double dt_s);
 
 }  // namespace flockxr::sim

@@ -23,9 +23,9 @@ enum class DroneLink { kSim, kDds };
 /// Where a drone takes off.
 struct DroneSpawn {
   std::string id;
-  DroneLink link = DroneLink::kSim;  ///< `link: sim | dds`
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< [m]
   double yaw_rad = 0.0;
+  DroneLink link = DroneLink::kSim;  ///< `link: sim | dds`
 };
 
 /// Rates and limits of the closed loop.

@@ -4,6 +4,7 @@ add_subdirectory(admittance)
 add_subdirectory(team)
 add_subdirectory(sim)
 add_subdirectory(session)
+add_subdirectory(drone)
 
 # The actors (CAF): thin wrappers that move messages and time around the cores.
 flockxr_find_caf()
@@ -12,6 +13,7 @@ add_library(flockxr_actors
   map/map_actor.cpp
   planner/planner_actor.cpp
   drone/sim_drone_actor.cpp
+  drone/remote_drone_actor.cpp
   team/team_actor.cpp)
 add_library(flockxr::actors ALIAS flockxr_actors)
 target_include_directories(flockxr_actors PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

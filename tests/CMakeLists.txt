@@ -62,7 +62,8 @@ doctest_discover_tests(flockxr_server_config_tests TEST_PREFIX "server: ")
 # The two programs as separate processes over 127.0.0.1 (about 30 s).
 add_test(NAME "net: flockxr-client drives flockxr-server's team to the goal"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/net/client_server_test.sh $<TARGET_FILE:flockxr-server>
-                 $<TARGET_FILE:flockxr-client> ${PROJECT_SOURCE_DIR}/deploy/scenarios/paper.yaml)
+                 $<TARGET_FILE:flockxr-client> ${PROJECT_SOURCE_DIR}/deploy/scenarios/paper.yaml
+                 ${PROJECT_SOURCE_DIR}/docs/experiment/table.csv)
 set_tests_properties("net: flockxr-client drives flockxr-server's team to the goal" PROPERTIES TIMEOUT 150)
 
 add_executable(flockxr_net_core_tests net/frame_queue_test.cpp net/http_routes_test.cpp)
@@ -114,3 +115,8 @@ if(FLOCKXR_BUILD_BROWSER_TESTS AND FLOCKXR_BUILD_WEB)
       ENVIRONMENT "FLOCKXR_SERVER=$<TARGET_FILE:flockxr-server>;FLOCKXR_ARTIFACTS=${PROJECT_BINARY_DIR}/test-artifacts")
   endforeach()
 endif()
+
+# The experiment's metrics from what a client sees over the wire.
+add_executable(flockxr_client_tests clients/run_recorder_test.cpp)
+target_link_libraries(flockxr_client_tests PRIVATE flockxr_run_recorder flockxr_doctest_main flockxr::options)
+doctest_discover_tests(flockxr_client_tests TEST_PREFIX "client: ")

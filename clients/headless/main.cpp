@@ -2,6 +2,7 @@
 // arrives, can take control and play the scripted operator of a scenario file (the marker),
 // and records the team's state to CSV.
 #include "protocol/codec.hpp"
+#include "run_recorder.hpp"
 #include "sim/core/scripted_operator.hpp"
 #include "sim/scenario/scenario.hpp"
 #include "ws_client.hpp"
@@ -46,7 +47,7 @@ session::Role role_of(const std::string& s) {
 int main(int argc, char** argv) {
   CLI::App app{"Headless FlockXR client: join a session, watch, take control, play a scripted marker."};
   std::string host = "127.0.0.1", session_name = "paper", role = "spectator", token, name = "flockxr-client";
-  std::string script_path, record_path, drones_path;
+  std::string script_path, record_path, drones_path, metrics_path;
   int port = 8080;
   double duration_s = 30.0;
   bool take_control = false, quiet = false, tls = false;
@@ -60,6 +61,8 @@ int main(int argc, char** argv) {
   app.add_flag("--take-control", take_control, "Acquire control and keep it alive");
   app.add_option("--script", script_path, "Scenario file whose operator script drives the marker (implies --take-control)");
   app.add_option("--record", record_path, "CSV file for the team's state");
+  app.add_option("--metrics", metrics_path,
+                 "With --script: the run's Table II metrics (metric,value rows as flockxr-experiment's table.csv)");
   app.add_option("--record-drones", drones_path,
                  "CSV file with every drone of every TeamState: arrival wall clock, age of its newest drone sample, lost");
   app.add_option("--duration", duration_s, "Seconds to stay (the script also ends at the scenario's goal)")->capture_default_str();
@@ -68,6 +71,10 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   std::optional<sim::Scenario> scenario;
+  if (!metrics_path.empty() && script_path.empty()) {
+    std::cerr << "flockxr-client: --metrics needs --script (the scenario's world and goal)\n";
+    return 2;
+  }
   if (!script_path.empty()) {
     auto loaded = sim::load_scenario(script_path);
     if (!loaded.scenario) {
@@ -114,6 +121,8 @@ int main(int argc, char** argv) {
 
   std::optional<sim::ScriptedOperator> person;
   if (scenario) person.emplace(scenario->operator_script);
+  std::optional<client::RunRecorder> run;
+  if (!metrics_path.empty()) run.emplace(*scenario);
   std::uint64_t member = 0, epoch = 0;
   bool holding = false, reached = false;
   std::vector<Eigen::Vector3d> plan;
@@ -170,6 +179,11 @@ int main(int argc, char** argv) {
             marker = person->update(dt, bar, plan_point(plan, bar, person->current_lead_m()));
             ws.send(protocol::UserTarget{epoch, marker, person->velocity()});
             reached = (bar - scenario->goal).norm() <= scenario->loop.goal_tolerance_m;
+            if (run && t->drones()) {
+              std::vector<Eigen::Vector3d> drones;
+              for (const auto* d : *t->drones()) drones.push_back(vec(d->position()));
+              run->add(t->time_s(), drones, bar, vec(t->migration_point()), marker, vec(t->user_force()).norm());
+            }
           }
           if (drones_csv && t->drones()) {
             const double wall = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
@@ -207,5 +221,16 @@ int main(int argc, char** argv) {
   if (holding) ws.send(protocol::TakeControl{protocol::ControlAction::kRelease, epoch, 0});
   std::printf("summary: %zu frames, %zu team states, %zu errors, map %zu voxels, %s\n", frames, team_states, errors, voxels,
               reached ? "reached the goal" : (ws.closed() ? "the server closed the connection" : "time is up"));
+  if (run) {
+    if (const auto e = run->write_csv(metrics_path); !e.empty()) {
+      std::cerr << "flockxr-client: " << e << "\n";
+      return 2;
+    }
+    const auto m = run->metrics();
+    std::printf("metrics: %zu samples, distance %.2f m, time %.1f s, min obstacle %.2f m, min inter-agent %.2f m, "
+                "mean |F_usr| %.2f N -> %s\n",
+                run->samples(), m.distance_traveled_m, m.time_to_goal_s, m.min_obstacle_distance_m,
+                m.min_inter_agent_distance_m, m.mean_user_force_n, metrics_path.c_str());
+  }
   return ws.closed() && !reached ? 1 : 0;
 }

@@ -22,9 +22,12 @@ world:                           # the true geometry; the drones see it only thr
 
 loop:
   control_rate_hz: 50            # team loop
-  replan_period_s: 2.0           # the paper replans every two seconds
-  replan_force_angle_deg: 30     # ... and early when the pull turns this much
-  replan_force_change_n: 0.5     # ... or changes this much [N]
+  replan_period_s: 2.0           # the paper replans every two seconds (Section III-B) ...
+  # ... and only then: early replans on a turn or change of the pull (0 = off) re-anchor a
+  # baseline plan, which ignores the pull, on the dragged team four times a second, so the
+  # baseline followed the operator round the column (docs/EXPERIMENT.md, cause 1).
+  replan_force_angle_deg: 0
+  replan_force_change_n: 0
   replan_from_team_m: 1.0        # replans start on the plan at p_r unless the team is this far off it
   max_duration_s: 150
   goal_tolerance_m: 0.5
@@ -110,11 +113,14 @@ sensor:                          # D455-like depth camera, 160 x 120 rays, 3 m
 
 operator:                        # the scripted operator of Fig. 3
   start_delay_s: 2.0
-  leash_m: 1.2                   # the marker waits when it is this far ahead of the team [m]
+  # The marker waits when it is this far ahead of the team [m]. The paper's baseline operator
+  # "applies larger pulls" to get the team through the gap (Section IV-D): at the gap's mouth
+  # F_rep on p_c (eq. 3, F_s 25 N) is ~7.6 N, more than Kp x 1.2 m = 7.2 N (cause 2).
+  leash_m: 2.0
   steps:
     # t ~ 2-8 s: drags the team along the plan the planner offers
-    - {kind: follow_plan, lead_m: 1.0, speed_mps: 0.4, duration_s: 6.0}
+    - {kind: follow_plan, lead_m: 1.5, speed_mps: 0.4, duration_s: 6.0}
     # then suggests a safer way, round the left obstacle (the paper's t = 15 s)
     - {kind: waypoint, p: [2.0, 2.2, 1.0], speed_mps: 0.5, hold_s: 2.0, duration_s: 6.0}
     # and from then on follows whatever plan the planner now offers, to the goal
-    - {kind: follow_plan, lead_m: 1.0, speed_mps: 0.4}
+    - {kind: follow_plan, lead_m: 1.5, speed_mps: 0.4}

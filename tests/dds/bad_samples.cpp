@@ -61,6 +61,12 @@ int main(int argc, char** argv) {
   const std::vector<Eigen::Vector3f> points(100, Eigen::Vector3f(1.f, 0.f, 0.f));
   const std::vector<Eigen::Vector3f> huge(big, Eigen::Vector3f(1.f, 0.f, 0.f));
 
+  // The reader keeps the last 5 samples of a burst (sensor QoS): a pause after each cloud lets
+  // the server's link take every one, so each kind of refusal is seen.
+  const auto write_cloud = [&](const auto* sample) {
+    dds_write(cloud, sample);
+    std::this_thread::sleep_for(5ms);
+  };
   for (int round = 0; round < 5; ++round) {
     good_odom();
     auto bad = drone::encode_odometry(state, dds::wall_now_s());
@@ -77,23 +83,23 @@ int main(int argc, char** argv) {
     const double now = dds::wall_now_s();
     auto m = c.set(points, now);  // a copy to corrupt; its pointers still reach c's buffers
     m.width = 200;  // claims more points than the data holds
-    dds_write(cloud, &m);
+    write_cloud(&m);
     m = c.set(huge, now);
-    dds_write(cloud, &m);
+    write_cloud(&m);
     m = c.set(points, now);
     m.fields._length = 2;  // no z
-    dds_write(cloud, &m);
+    write_cloud(&m);
     m = c.set(points, now);
     m.is_bigendian = true;
-    dds_write(cloud, &m);
+    write_cloud(&m);
     c.set(points, now);
     c.fields[0].datatype = 8;  // x as float64
-    dds_write(cloud, &c.msg);
+    write_cloud(&c.msg);
     c.fields[0].datatype = drone::kFloat32;
-    dds_write(cloud, &c.set(points, now - 100.0));  // no odometry near its stamp
+    write_cloud(&c.set(points, now - 100.0));  // no odometry near its stamp
     m = c.set(points, now);
     m.row_step = 1;  // shorter than width x point_step
-    dds_write(cloud, &m);
+    write_cloud(&m);
     std::this_thread::sleep_for(100ms);
   }
   good_odom();

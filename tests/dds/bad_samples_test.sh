@@ -32,5 +32,5 @@ for kind in non_finite bad_quaternion out_of_range size_mismatch too_many_points
   echo "$summary" | grep -qE "$kind [1-9]" || { echo "no $kind refusal counted"; cat "$work/server.log"; exit 1; }
 done
 echo "$summary" | grep -qE "clouds [1-9]" || { echo "the good cloud was not accepted"; exit 1; }
-grep -q "refused a sample (non_finite)" "$work/server.log"
+grep -qE "refused a sample \([a-z_]+\); further ones are counted" "$work/server.log"  # the first refusal, whichever kind best effort delivered first
 echo "bad-samples: 1 passed, 0 failed"

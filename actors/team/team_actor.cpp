@@ -155,8 +155,11 @@ caf::behavior team_actor(caf::event_based_actor* self, TeamActorConfig config, c
       self->send(s.slots[live[k]].handle, command_atom::value, sim::DroneCommand{c.p, c.v, c.a});
     }
 
-    if (s.session && s.clock_s + 1e-9 >= s.next_publish_s) {
-      s.next_publish_s = s.clock_s + 1.0 / s.config.publish_rate_hz;
+    // Half a step of slack: steps paced by odometry come a little early or late, and a state
+    // a hair early must not be skipped (that halved the rate under jitter).
+    if (s.session && s.clock_s + dt / 2 >= s.next_publish_s) {
+      const double publish_period = 1.0 / s.config.publish_rate_hz;
+      s.next_publish_s = std::max(s.next_publish_s + publish_period, s.clock_s + publish_period / 2);
       protocol::TeamState msg;
       msg.time_s = s.clock_s;
       for (const auto& slot : s.slots) msg.stamp_s = std::max(msg.stamp_s, slot.stamp_s);

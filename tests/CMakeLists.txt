@@ -109,7 +109,7 @@ set_tests_properties("deploy: the entrypoint runs server and fleet from the cont
 
 # Browser end to end: the real server and Debian's Chromium, headless, driven by playwright-core.
 if(FLOCKXR_BUILD_BROWSER_TESTS AND FLOCKXR_BUILD_WEB)
-  foreach(name page_loads desktop_drag shared_session xr_drag)
+  foreach(name page_loads desktop_drag shared_session xr_drag degrade)
     add_test(NAME "browser: ${name}" COMMAND ${FLOCKXR_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/browser/${name}.test.mjs)
     set_tests_properties("browser: ${name}" PROPERTIES TIMEOUT 180
       ENVIRONMENT "FLOCKXR_SERVER=$<TARGET_FILE:flockxr-server>;FLOCKXR_ARTIFACTS=${PROJECT_BINARY_DIR}/test-artifacts")

@@ -16,11 +16,11 @@ const serverBinary = process.env.FLOCKXR_SERVER;
 export const artifacts = process.env.FLOCKXR_ARTIFACTS ?? resolve(here, '../../build/test-artifacts');
 mkdirSync(artifacts, { recursive: true });
 
-/// Starts flockxr-server with `args` on port 0 (the OS picks a free one) and resolves once it
+/// Starts flockxr-server with `args` on `port` (0: the OS picks a free one) and resolves once it
 /// prints its URL and /healthz answers. `stop()` ends it (and is safe to call twice).
-export async function startServer(args = []) {
+export async function startServer(args = [], { port = 0 } = {}) {
   if (!serverBinary) throw new Error('FLOCKXR_SERVER (the flockxr-server binary) is not set');
-  const child = spawn(serverBinary, ['--address', '127.0.0.1', '--port', '0', ...args], { stdio: ['ignore', 'pipe', 'pipe'] });
+  const child = spawn(serverBinary, ['--address', '127.0.0.1', '--port', String(port), ...args], { stdio: ['ignore', 'pipe', 'pipe'] });
   let output = '';
   const url = await new Promise((resolvePromise, reject) => {
     const timer = setTimeout(() => reject(new Error(`flockxr-server printed no URL in 20 s:\n${output}`)), 20000);

@@ -174,6 +174,7 @@ installTestHooks({
     mapVersionGaps: voxels.versionGaps,
     planPoints: overlays.planPoints,
     goalVisible: overlays.goal.visible,
+    goal: { x: overlays.goal.position.x, y: overlays.goal.position.y, z: overlays.goal.position.z },
     barycenter,
     marker: session.marker,
     forceN: overlays.forceN,

@@ -15,14 +15,7 @@ server="$build/server/flockxr-server"; dronesim="$build/clients/dronesim/flockxr
 client="$build/clients/headless/flockxr-client"
 domain="${FLOCKXR_BENCH_DOMAIN:-60}"
 export CYCLONEDDS_URI="file://$root/tests/dds/cyclonedds-loopback.xml"
-work="$(mktemp -d)"
-pids=()
-cleanup() {
-  for p in "${pids[@]}"; do kill -TERM "$p" 2>/dev/null || true; done
-  for p in "${pids[@]}"; do wait "$p" 2>/dev/null || true; done
-  rm -rf "$work"
-}
-trap cleanup EXIT
+source "$root/tests/support/processes.sh"
 
 # N drones on a 1.5 m grid in an open room with two columns ahead; the team holds.
 {

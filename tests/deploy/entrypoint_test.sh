@@ -7,14 +7,7 @@
 # their `link` keys and header comments.
 set -euo pipefail
 server="$1"; dronesim="$2"; deploy="$3"; domain="$4"
-work="$(mktemp -d)"
-pids=()
-cleanup() {
-  for p in "${pids[@]}"; do kill -TERM "$p" 2>/dev/null || true; done
-  for p in "${pids[@]}"; do wait "$p" 2>/dev/null || true; done
-  rm -rf "$work"
-}
-trap cleanup EXIT
+source "$(dirname "$0")/../support/processes.sh"
 
 for s in fleet mixed; do
   diff <(grep -v '^#' "$deploy/scenarios/$s.yaml" | sed 's/, link: dds}/}/') <(grep -v '^#' "$deploy/scenarios/paper.yaml") \

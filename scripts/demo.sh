@@ -2,12 +2,12 @@
 # Installs what FlockXR needs, builds it into build/ and runs the main job: flockxr-server with
 # the paper's scenario (three simulated drones) on 127.0.0.1:8080, and a headless operator
 # (flockxr-client) that takes control and drags the team to the goal with the scenario's
-# operator script. The server keeps running afterwards until Ctrl-C.
+# operator script. The server keeps running afterwards, with the web client at its URL, until Ctrl-C.
 # Extra arguments go to flockxr-server (e.g. --config deploy/server.yaml, --port 9000).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/install-deps.sh"
-"$root/scripts/build.sh" --target flockxr-server flockxr-client
+"$root/scripts/build.sh" --target flockxr-server flockxr-client flockxr-webxr
 server="$root/build/server/flockxr-server"
 client="$root/build/clients/headless/flockxr-client"
 log="$(mktemp)"
@@ -25,5 +25,6 @@ echo
 echo "A headless operator takes control and drags the team to the goal:"
 "$client" --port "$port" --role operator --script "$root/deploy/scenarios/paper.yaml" --duration 120 || true
 echo
-echo "The server keeps running at http://127.0.0.1:$port/ (WebSocket /ws). Ctrl-C stops it."
+echo "The server keeps running: open http://127.0.0.1:$port/ in a browser, press Take control and"
+echo "drag the red marker (WebSocket /ws). Ctrl-C stops it."
 wait "$pid"

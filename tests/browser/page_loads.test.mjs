@@ -18,6 +18,16 @@ test('the page shows drones, voxels and a plan from the real server', async (t) 
   assert.equal(s.mapVersionGaps, 0, context);
   const grown = await waitForSummary(page, (n) => n.mapVersion > s.mapVersion, 'a map delta', 20000, logs);
   assert.ok(grown.teamUpdates > s.teamUpdates, 'team state keeps arriving');
+  // Bad frames are refused with a reason, never thrown (the connection logs and skips them).
+  const bad = await page.evaluate(() => [
+    window.__flockxr.decodeFrame([1, 2, 3]),
+    window.__flockxr.decodeFrame([12, 0, 0, 0, 88, 88, 88, 88, 0, 0, 0, 0]),
+    window.__flockxr.decodeFrame([12, 0, 0, 0, 70, 88, 82, 49, 255, 255, 255, 127]),
+  ]);
+  assert.deepEqual(bad.map((d) => d.ok), [false, false, false]);
+  assert.match(bad[0].reason, /too short/);
+  assert.match(bad[1].reason, /FXR1/);
+  assert.match(bad[2].reason, /corrupt|version|not one the server sends/);
   const file = join(artifacts, 'page_loads.png');
   await page.screenshot({ path: file });
   const shown = await canvasStats(page);

@@ -2,6 +2,7 @@
 /// summary, screen positions of scene objects (for real mouse drags), the marker's position in
 /// the XR reference space (for an emulated controller), and the frame-time statistics.
 import * as THREE from 'three';
+import { decodeServerFrame } from './protocol/wire';
 import type { Markers } from './scene/markers';
 import type { Stage } from './scene/stage';
 import type { TeamOverlays } from './scene/team-overlays';
@@ -39,6 +40,11 @@ export function installTestHooks(s: TestHookSources): void {
     worldOf: (name: string) => objects[name]().getWorldPosition(new THREE.Vector3()).toArray(),
     /// The XR controllers' positions in frame V [m].
     controllers: s.controllers,
+    /// Decodes bytes as the connection does: what a bad frame gives (it is skipped, never thrown).
+    decodeFrame: (bytes: number[]) => {
+      const d = decodeServerFrame(new Uint8Array(bytes));
+      return d.ok ? { ok: true, kind: d.event.kind } : { ok: false, reason: d.reason };
+    },
     take: () => s.session.take(),
     release: () => s.session.release(),
     frameStats: () => s.frames.summary(),

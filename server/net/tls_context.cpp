@@ -1,5 +1,6 @@
 #include "net/tls_context.hpp"
 
+#include <openssl/bn.h>
 #include <openssl/evp.h>
 #include <openssl/pem.h>
 #include <openssl/x509.h>
@@ -34,7 +35,16 @@ bool self_signed_pem(const std::string& names, std::string& cert_pem, std::strin
   X509* cert = X509_new();
   bool ok = key != nullptr && cert != nullptr;
   if (ok) {
-    ASN1_INTEGER_set(X509_get_serialNumber(cert), 1);
+    // X.509 v3 (extensions such as subjectAltName need it: Chromium refuses a v1 certificate
+    // with extensions as ERR_SSL_SERVER_CERT_BAD_FORMAT) and a random serial (browsers refuse
+    // two certificates from one issuer with the same serial, and every start makes a new one).
+    X509_set_version(cert, X509_VERSION_3);
+    BIGNUM* serial = BN_new();
+    ok = serial != nullptr && BN_rand(serial, 63, BN_RAND_TOP_ANY, BN_RAND_BOTTOM_ANY) == 1 &&
+         BN_to_ASN1_INTEGER(serial, X509_get_serialNumber(cert)) != nullptr;
+    BN_free(serial);
+  }
+  if (ok) {
     X509_gmtime_adj(X509_getm_notBefore(cert), 0);
     X509_gmtime_adj(X509_getm_notAfter(cert), 365L * 24 * 3600);
     X509_set_pubkey(cert, key);

@@ -1,6 +1,7 @@
 // It degrades well: the server goes away -> a reconnecting banner, the page keeps rendering;
 // the server comes back on the same port -> the page rejoins by itself. A goal set by a click
-// on the ground in goal mode reaches every member.
+// on the ground in goal mode reaches every member. Over https/wss with the server's
+// self-signed certificate (what a headset needs for WebXR) the page works the same.
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
 import { launchBrowser, openApp, startServer, summary, waitForSummary } from './support.mjs';
@@ -46,4 +47,16 @@ test('goal mode: a click on the ground sets the final goal for every member', as
   const seen = await waitForSummary(watcher.page, (s) => Math.abs(s.goal.x - 3) < 0.2 && Math.abs(s.goal.y - 1.5) < 0.2, 'the new goal at the watcher', 5000, watcher.logs);
   assert.ok(seen.goal.z >= 0.5, `goal at flight height, z ${seen.goal.z}`);
   assert.equal((await summary(op.page)).lastError, null);
+});
+
+test('over https and wss with a self-signed certificate the page joins and shows the team', async (t) => {
+  const server = await startServer(['--tls-self-signed']);
+  t.after(() => server.stop());
+  assert.match(server.url, /^https:/);
+  const browser = await launchBrowser();
+  t.after(() => browser.close());
+  const { page, logs } = await openApp(browser, server.url, { role: 'spectator', name: 'secure' }, { ignoreHTTPSErrors: true });
+  const s = await waitForSummary(page, (n) => n.connection === 'open' && n.memberId !== null && n.drones === 3 && n.voxels > 0, 'joined over wss', 30000, logs);
+  assert.equal(s.badFrames, 0);
+  assert.equal(await page.evaluate(() => window.isSecureContext), true);
 });

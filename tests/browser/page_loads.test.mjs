@@ -12,6 +12,7 @@ test('the page shows drones, voxels and a plan from the real server', async (t) 
   t.after(() => browser.close());
   const { page, logs } = await openApp(browser, server.url, { role: 'spectator', name: 'viewer' });
   const s = await waitForSummary(page, (s) => s.connection === 'open' && s.memberId !== null && s.drones === 3 && s.voxels > 50 && s.planPoints > 1 && s.goalVisible, 'drones, voxels, a plan and the goal', 30000, logs);
+  assert.match(await page.textContent('#hud-xr'), /desktop mode/, 'no headset: the note says desktop mode');
   const context = `summary ${JSON.stringify(s)}\nconsole:\n${logs.join('\n')}`;
   assert.deepEqual([...s.droneIds].sort(), ['drone0', 'drone1', 'drone2'], context);
   assert.equal(s.badFrames, 0, context);

@@ -69,8 +69,8 @@ export async function launchBrowser() {
 }
 
 /// Opens the app with URL parameters and collects its console (for failure reports).
-export async function openApp(browser, url, params = {}, { initScripts = [], viewport = { width: 1280, height: 800 } } = {}) {
-  const context = await browser.newContext({ viewport });
+export async function openApp(browser, url, params = {}, { initScripts = [], viewport = { width: 1280, height: 800 }, ignoreHTTPSErrors = false } = {}) {
+  const context = await browser.newContext({ viewport, ignoreHTTPSErrors });
   for (const script of initScripts) await context.addInitScript(script);
   const page = await context.newPage();
   const logs = [];

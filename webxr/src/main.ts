@@ -130,13 +130,26 @@ async function describeXr(): Promise<void> {
   hud.sticky('Headset found: press ENTER VR, then squeeze near the red marker to drag it.');
 }
 
-/// My head (headset or camera) and marker for the other members, at 10 Hz.
+/// My head (headset or camera) and marker for the other members: checked at 10 Hz, sent when
+/// the head moved more than 1 cm or turned more than about 1 degree, when the marker changed,
+/// or once a second (a still desktop page costs the session one frame a second, not ten).
+let lastPose: { p: THREE.Vector3; q: THREE.Quaternion; marker: string; atMs: number } | null = null;
 function sendMemberPose(): void {
   const camera = stage.renderer.xr.isPresenting ? stage.renderer.xr.getCamera() : stage.camera;
   const position = stage.toInertial(camera.getWorldPosition(new THREE.Vector3()));
   const inertialRotation = stage.inertial.getWorldQuaternion(new THREE.Quaternion());
   const q = inertialRotation.invert().multiply(camera.getWorldQuaternion(new THREE.Quaternion()));
-  send(encodeMemberPose({ position, orientation: { x: q.x, y: q.y, z: q.z, w: q.w } }, session.marker));
+  const marker = JSON.stringify(session.marker);
+  const now = performance.now();
+  const changed =
+    !lastPose ||
+    lastPose.p.distanceTo(position) > 0.01 ||
+    lastPose.q.angleTo(q) > 0.017 ||
+    lastPose.marker !== marker ||
+    now - lastPose.atMs >= 1000;
+  if (!changed) return;
+  if (send(encodeMemberPose({ position, orientation: { x: q.x, y: q.y, z: q.z, w: q.w } }, session.marker)))
+    lastPose = { p: position, q, marker, atMs: now };
 }
 
 const frames = new FrameStats();

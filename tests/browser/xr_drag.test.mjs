@@ -1,6 +1,7 @@
 // Immersive mode on an emulated Quest 3 (iwer): enter VR, bring the right controller to the
 // marker and squeeze (that asks for control), squeeze again to grab, move, release: the team
-// follows the marker.
+// follows the marker. Then a desktop operator asks for control: the headset's panel shows the
+// request and the A button grants it.
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
@@ -52,4 +53,20 @@ test('an emulated Quest 3 grabs the marker and drags the team', async (t) => {
   const moved = await waitForSummary(page, (s) => distance(s.barycenter, dropped.marker) < before - 0.5, 'the team following', 20000, logs);
   assert.equal(moved.lastError, null);
   await page.screenshot({ path: join(artifacts, 'xr_drag.png') });
+
+  const desk = await openApp(browser, server.url, { role: 'operator', name: 'desk' });
+  const deskJoined = await waitForSummary(desk.page, (s) => s.memberId !== null && s.holder === moved.memberId, 'the desk page sees the headset holding', 10000, desk.logs);
+  await desk.page.click('#btn-take');
+  await waitForSummary(
+    page,
+    (s) => s.takeoverRequester === deskJoined.memberId && s.xrPanel.some((line) => /desk asks: A grants/.test(line)),
+    'the request on the headset panel',
+    5000,
+    logs,
+  );
+  await page.evaluate(() => window.__iwer.controllers.right.updateButtonValue('a-button', 1));
+  await page.waitForTimeout(300);
+  await page.evaluate(() => window.__iwer.controllers.right.updateButtonValue('a-button', 0));
+  await waitForSummary(desk.page, (s) => s.iHold, 'the desk page holding after the A button', 5000, desk.logs);
+  await waitForSummary(page, (s) => !s.iHold && s.xrPanel.some((line) => /control: desk/.test(line)), 'the panel showing desk in control', 5000, logs);
 });

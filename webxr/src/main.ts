@@ -18,6 +18,7 @@ import { VoxelLayer } from './scene/voxel-layer';
 import { ControlSession } from './session/control';
 import { FrameStats } from './ui/frame-stats';
 import { Hud } from './ui/hud';
+import { XrPanel } from './ui/xr-panel';
 import { installTestHooks } from './test-hooks';
 import { loadSyntheticScene } from './bench/synthetic-scene';
 
@@ -56,7 +57,12 @@ const hud = new Hud({
 const session: ControlSession = new ControlSession(role, send, () => hud.control(session, name));
 const note = (text: string): void => hud.note(text);
 const desktop = new DesktopInput(stage, session, { handle: markers.mine, barycenter: () => barycenter, note });
-const xr = new XrInput(stage, session, markers.mine, note);
+const xrPanel = new XrPanel();
+const xr = new XrInput(stage, session, markers.mine, note, xrPanel, (button) => {
+  if (session.takeoverRequester === null || !session.iHold) return;
+  if (button === 'primary') session.grant();
+  else session.deny();
+});
 if (alignError) note(alignError);
 
 function onEvent(event: ServerEvent): void {
@@ -152,12 +158,26 @@ function sendMemberPose(): void {
     lastPose = { p: position, q, marker, atMs: now };
 }
 
+/// What the headset's panel says (the page HUD's essentials).
+function xrPanelLines(): string[] {
+  const holder = session.holder === null ? 'nobody' : session.iHold ? 'you' : session.holderName || `member ${session.holder}`;
+  const lines = [`FlockXR · ${name} (${roleParam})`, `control: ${holder}`];
+  if (session.iHold && session.takeoverRequester !== null)
+    lines.push(`!${hud.memberNames.get(session.takeoverRequester) ?? 'someone'} asks: A grants, B denies`);
+  else if (!session.iHold && session.canCommand) lines.push('squeeze the red marker to take it');
+  lines.push(connectionState === 'open' ? `connected · ${drones.ids.length} drones` : `!${connectionState}…`);
+  return lines;
+}
+
 const frames = new FrameStats();
 stage.renderer.setAnimationLoop((timeMs: number) => {
   frames.tick(timeMs);
   const now = performance.now();
   session.tick(now);
-  if (stage.renderer.xr.isPresenting) xr.update(now);
+  if (stage.renderer.xr.isPresenting) {
+    xr.update(now);
+    xrPanel.show(xrPanelLines());
+  }
   else desktop.update();
   markers.place(session.marker, barycenter);
   overlays.migrationPoint.rotation.z += 0.02;
@@ -199,6 +219,7 @@ installTestHooks({
     xrPresenting: stage.renderer.xr.isPresenting,
     xrGrabs: xr.grabs,
     xrControllers: xr.connected,
+    xrPanel: xrPanel.text,
   }),
 });
 

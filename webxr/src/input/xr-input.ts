@@ -5,7 +5,12 @@
 import * as THREE from 'three';
 import type { ControlSession } from '../session/control';
 import type { Stage } from '../scene/stage';
+import type { XrPanel } from '../ui/xr-panel';
 import { MarkerDrag } from './marker-drag';
+
+/// xr-standard gamepad buttons of a Quest controller: A/X and B/Y.
+const BUTTON_PRIMARY = 4;
+const BUTTON_SECONDARY = 5;
 
 /// How near the controller must be to the marker to grab it [m, frame V].
 const GRAB_RADIUS_M = 0.35;
@@ -19,17 +24,26 @@ export class XrInput {
   /// Marker minus controller at grab time [m, frame V].
   private readonly offset = new THREE.Vector3();
   private readonly controllers: THREE.Object3D[] = [];
+  private readonly pressed = new Map<Gamepad, boolean[]>();
 
   constructor(
     private readonly stage: Stage,
     private readonly session: ControlSession,
     private readonly handle: THREE.Object3D,
     private readonly note: (text: string) => void,
+    panel: XrPanel,
+    /// A press of A/X ('primary') or B/Y ('secondary') on any controller.
+    private readonly onButton: (button: 'primary' | 'secondary') => void,
   ) {
     for (let i = 0; i < 2; ++i) {
       const controller = stage.renderer.xr.getController(i);
       controller.add(this.makeRay());
-      controller.addEventListener('connected', () => this.connected++);
+      controller.addEventListener('connected', (event) => {
+        this.connected++;
+        // The panel rides on the left hand (or on the first controller when none is left).
+        const left = (event as unknown as { data?: XRInputSource }).data?.handedness === 'left';
+        if (left || !panel.mesh.parent) controller.add(panel.mesh);
+      });
       controller.addEventListener('disconnected', () => (this.connected = Math.max(0, this.connected - 1)));
       for (const start of ['squeezestart', 'selectstart'] as const) controller.addEventListener(start, () => this.grab(controller));
       for (const end of ['squeezeend', 'selectend'] as const) controller.addEventListener(end, () => this.release(controller));
@@ -43,8 +57,9 @@ export class XrInput {
     return this.controllers.map((c) => c.getWorldPosition(new THREE.Vector3()).toArray());
   }
 
-  /// Each XR frame: the grabbed marker follows its controller.
+  /// Each XR frame: buttons, and the grabbed marker follows its controller.
   update(nowMs: number): void {
+    this.pollButtons();
     if (!this.holder) return;
     const world = this.holder.getWorldPosition(new THREE.Vector3()).add(this.offset);
     const p = this.stage.toInertial(world);
@@ -74,6 +89,19 @@ export class XrInput {
     this.holder = null;
     this.drag.end();
     this.session.dropMarker(performance.now());
+  }
+
+  private pollButtons(): void {
+    const sources = this.stage.renderer.xr.getSession()?.inputSources ?? [];
+    for (const source of sources) {
+      const pad = source.gamepad;
+      if (!pad) continue;
+      const before = this.pressed.get(pad) ?? [];
+      const now = pad.buttons.map((b) => b.pressed);
+      if (now[BUTTON_PRIMARY] && !before[BUTTON_PRIMARY]) this.onButton('primary');
+      if (now[BUTTON_SECONDARY] && !before[BUTTON_SECONDARY]) this.onButton('secondary');
+      this.pressed.set(pad, now);
+    }
   }
 
   private makeRay(): THREE.Line {

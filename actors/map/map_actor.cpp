@@ -26,6 +26,18 @@ std::chrono::milliseconds period(double s) { return std::chrono::milliseconds(st
 caf::behavior map_actor(caf::event_based_actor* self, MapActorConfig config) {
   auto state = std::make_shared<MapState>(config);
   self->delayed_send(self, period(config.publish_period_s), tick_atom::value);
+  // What changed since the last publication, to every subscriber (encoded once).
+  auto publish = [=] {
+    auto& s = *state;
+    if (s.map.version() == s.published_version || s.subscribers.empty()) return;
+    const auto delta = s.map.changes_since(s.published_version);
+    const protocol::Frame frame =
+        delta.snapshot_required
+            ? protocol::encode_snapshot(s.map.version(), s.map.grid().resolution_m, s.map.occupied_voxels())
+            : protocol::encode_delta(delta, s.map.grid().resolution_m);
+    for (const auto& sub : s.subscribers) self->send(sub, frame_atom::value, frame);
+    s.published_version = s.map.version();
+  };
   return {
       [=](cloud_atom, const Cloud& cloud, const Eigen::Isometry3d& T_I_B) {
         if (!cloud) return;
@@ -44,21 +56,15 @@ caf::behavior map_actor(caf::event_based_actor* self, MapActorConfig config) {
       },
       [=](subscribe_atom, const caf::actor& subscriber) { state->subscribers.push_back(subscriber); },
       [=](snapshot_atom) -> protocol::Frame {
+        // Publish first: the snapshot is then at the published version, so the next delta
+        // starts exactly where it ends (a snapshot between publications left the next delta
+        // overlapping it: 88->90 after a snapshot at 89).
+        publish();
         return protocol::encode_snapshot(state->map.version(), state->map.grid().resolution_m, state->map.occupied_voxels());
       },
       [=](tick_atom) {
-        auto& s = *state;
-        if (s.map.version() != s.published_version && !s.subscribers.empty()) {
-          const auto delta = s.map.changes_since(s.published_version);
-          // Encoded once, the same bytes go to every subscriber.
-          const protocol::Frame frame =
-              delta.snapshot_required
-                  ? protocol::encode_snapshot(s.map.version(), s.map.grid().resolution_m, s.map.occupied_voxels())
-                  : protocol::encode_delta(delta, s.map.grid().resolution_m);
-          for (const auto& sub : s.subscribers) self->send(sub, frame_atom::value, frame);
-          s.published_version = s.map.version();
-        }
-        self->delayed_send(self, period(s.config.publish_period_s), tick_atom::value);
+        publish();
+        self->delayed_send(self, period(state->config.publish_period_s), tick_atom::value);
       },
   };
 }

@@ -76,6 +76,44 @@ CAF_TEST(the map publishes a delta of what changed once per period to its subscr
   sched.run();
 }
 
+CAF_TEST(a snapshot between publications publishes first so that the next delta starts at its version) {
+  auto map = sys.spawn(map_actor, MapActorConfig{{}, 0.2});
+  sched.run();
+  self->send(map, subscribe_atom::value, sink);
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translate(Eigen::Vector3d(0.1, 0.1, 1.1));
+  self->send(map, cloud_atom::value, wall_cloud(), T);
+  sched.run();
+  sched.trigger_timeout();
+  sched.run();
+  const auto first = frames->of(fb::Message::OccupancyDelta);
+  CAF_REQUIRE_EQUAL(first.size(), 1u);
+  // A second cloud, and a snapshot asked for before the next period.
+  T.translate(Eigen::Vector3d(0.0, 2.0, 0.0));
+  self->send(map, cloud_atom::value, wall_cloud(), T);
+  self->send(map, snapshot_atom::value);
+  sched.run();
+  std::uint64_t snapshot_version = 0;
+  self->receive([&](const protocol::Frame& f) {
+    snapshot_version = fb::GetEnvelope(f->data())->message_as_OccupancySnapshot()->version();
+  });
+  const auto deltas = frames->of(fb::Message::OccupancyDelta);
+  CAF_REQUIRE_EQUAL(deltas.size(), 2u);
+  CAF_CHECK_EQUAL(deltas[1]->message_as_OccupancyDelta()->from_version(), first[0]->message_as_OccupancyDelta()->to_version());
+  CAF_CHECK_EQUAL(deltas[1]->message_as_OccupancyDelta()->to_version(), snapshot_version);
+  // A third cloud: its delta starts at the snapshot's version.
+  T.translate(Eigen::Vector3d(0.0, 2.0, 0.0));
+  self->send(map, cloud_atom::value, wall_cloud(), T);
+  sched.run();
+  sched.trigger_timeout();
+  sched.run();
+  const auto after = frames->of(fb::Message::OccupancyDelta);
+  CAF_REQUIRE_EQUAL(after.size(), 3u);
+  CAF_CHECK_EQUAL(after[2]->message_as_OccupancyDelta()->from_version(), snapshot_version);
+  anon_send_exit(map, caf::exit_reason::user_shutdown);
+  sched.run();
+}
+
 CAF_TEST(the team steps as soon as every drone reported and turns a user_target into a pull and commands) {
   auto planner = sys.spawn(no_planner);
   auto map = sys.spawn(map_actor, MapActorConfig{{}, 0.2});

@@ -18,9 +18,9 @@ test('a reconnecting banner while the server is gone, and a rejoin when it is ba
   await waitForSummary(page, (s) => s.connection === 'reconnecting', 'the reconnecting state', 10000, logs);
   assert.equal(await page.isVisible('#banner'), true, 'the banner shows');
   assert.match(await page.textContent('#banner'), /Reconnecting/);
-  const framesBefore = await page.evaluate(() => window.__flockxr.frameStats().frames);
+  const framesBefore = await page.evaluate(() => window.__flockxr.frameStats().total);
   await page.waitForTimeout(500);
-  const framesAfter = await page.evaluate(() => window.__flockxr.frameStats().frames);
+  const framesAfter = await page.evaluate(() => window.__flockxr.frameStats().total);
   assert.ok(framesAfter > framesBefore, 'the page keeps rendering, never frozen');
 
   server = await startServer([], { port });

@@ -22,12 +22,13 @@ export class FrameStats {
     this.last = -1;
   }
 
-  /// Mean, median, 95th percentile and maximum of the window [ms].
-  summary(): { frames: number; meanMs: number; p50Ms: number; p95Ms: number; maxMs: number } {
+  /// Mean, median, 95th percentile and maximum of the window [ms]; `frames` in the window,
+  /// `total` since the page opened.
+  summary(): { frames: number; total: number; meanMs: number; p50Ms: number; p95Ms: number; maxMs: number } {
     const n = Math.min(this.count, WINDOW);
     const sorted = Array.from(this.times.subarray(0, n)).sort((a, b) => a - b);
     const at = (q: number): number => (n ? sorted[Math.min(n - 1, Math.floor(q * n))] : 0);
     const mean = n ? sorted.reduce((s, v) => s + v, 0) / n : 0;
-    return { frames: n, meanMs: mean, p50Ms: at(0.5), p95Ms: at(0.95), maxMs: n ? sorted[n - 1] : 0 };
+    return { frames: n, total: this.frames, meanMs: mean, p50Ms: at(0.5), p95Ms: at(0.95), maxMs: n ? sorted[n - 1] : 0 };
   }
 }

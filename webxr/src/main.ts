@@ -9,7 +9,7 @@ import { DesktopInput } from './input/desktop-input';
 import { XrInput } from './input/xr-input';
 import { Connection, type ConnectionState } from './net/connection';
 import { Role, encodeMemberPose, type ServerEvent, type Vec } from './protocol/wire';
-import { identityAlignment, parseAlignment } from './scene/alignment';
+import { identityAlignment, inFrontOf, parseAlignment } from './scene/alignment';
 import { DroneModels } from './scene/drone-models';
 import { Markers } from './scene/markers';
 import { Stage } from './scene/stage';
@@ -64,6 +64,12 @@ const xr = new XrInput(stage, session, markers.mine, note, xrPanel, (button) => 
   else session.deny();
 });
 if (alignError) note(alignError);
+// In the headset, without an `align` parameter, the team starts 1.5 m in front of the viewer;
+// the desktop view keeps frame I as it is.
+if (!params.get('align')) {
+  stage.renderer.xr.addEventListener('sessionstart', () => stage.setAlignment(inFrontOf(barycenter)));
+  stage.renderer.xr.addEventListener('sessionend', () => stage.setAlignment(alignment));
+}
 
 function onEvent(event: ServerEvent): void {
   switch (event.kind) {

@@ -43,3 +43,10 @@ export function applyAlignment(group: THREE.Object3D, a: Alignment): void {
   group.matrix.copy(alignmentMatrix(a));
   group.matrixWorldNeedsUpdate = true;
 }
+
+/// The immersive default when no `align` is given: life size, the team's barycentre `p_bar`
+/// [m, frame I] `aheadM` in front of the viewer (V's -z) at its own height, I's x pointing right.
+export function inFrontOf(p_bar: { x: number; y: number }, aheadM = 1.5): Alignment {
+  // V = (x_I + t_x, z_I, -y_I + t_z): p_bar lands at (0, z, -aheadM).
+  return { translation: new THREE.Vector3(-p_bar.x, 0, p_bar.y - aheadM), yawRad: 0, scale: 1 };
+}

@@ -18,10 +18,9 @@ test('a reconnecting banner while the server is gone, and a rejoin when it is ba
   await waitForSummary(page, (s) => s.connection === 'reconnecting', 'the reconnecting state', 10000, logs);
   assert.equal(await page.isVisible('#banner'), true, 'the banner shows');
   assert.match(await page.textContent('#banner'), /Reconnecting/);
+  // The page keeps rendering, never frozen: a few more frames while the server is gone.
   const framesBefore = await page.evaluate(() => window.__flockxr.frameStats().total);
-  await page.waitForTimeout(500);
-  const framesAfter = await page.evaluate(() => window.__flockxr.frameStats().total);
-  assert.ok(framesAfter > framesBefore, 'the page keeps rendering, never frozen');
+  await page.waitForFunction((n) => window.__flockxr.frameStats().total >= n + 3, framesBefore, { timeout: 15000 });
 
   server = await startServer([], { port });
   const back = await waitForSummary(page, (s) => s.connection === 'open' && s.memberId !== null && s.drones === 3, 'the rejoin', 20000, logs);

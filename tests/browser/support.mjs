@@ -77,8 +77,9 @@ export async function openApp(browser, url, params = {}, { initScripts = [], vie
   page.on('console', (m) => logs.push(`${m.type()}: ${m.text()}`));
   page.on('pageerror', (e) => logs.push(`pageerror: ${e.message}`));
   const query = new URLSearchParams(params).toString();
-  await page.goto(`${url}/?${query}`);
-  await page.waitForFunction(() => window.__flockxr !== undefined, null, { timeout: 15000 });
+  // Generous: on a loaded 2-core machine Chromium's software GL takes its time to start a page.
+  await page.goto(`${url}/?${query}`, { timeout: 60000 });
+  await page.waitForFunction(() => window.__flockxr !== undefined, null, { timeout: 60000 });
   return { page, context, logs };
 }
 

@@ -12,14 +12,25 @@ const installQuest3 = `${readFileSync(iwerScript, 'utf8')}
 window.__iwer = new IWER.XRDevice(IWER.metaQuest3);
 window.__iwer.installRuntime({ forceInstall: true });`;
 
-async function squeeze(page, value) {
-  await page.evaluate((v) => window.__iwer.controllers.right.updateButtonValue('squeeze', v), value);
-  await page.waitForTimeout(300);
+/// Waits for `n` more rendered frames (XR frames are what the emulated device's input reaches).
+async function frames(page, n = 3) {
+  const now = await page.evaluate(() => window.__flockxr.frameStats().total);
+  await page.waitForFunction(([from, k]) => window.__flockxr.frameStats().total >= from + k, [now, n], { timeout: 20000 });
 }
 
+async function squeeze(page, value) {
+  await page.evaluate((v) => window.__iwer.controllers.right.updateButtonValue('squeeze', v), value);
+  await frames(page);
+}
+
+/// Moves the right controller and waits until the scene's controller is there (frame V [m]).
 async function controllerTo(page, p) {
   await page.evaluate(([x, y, z]) => window.__iwer.controllers.right.position.set(x, y, z), p);
-  await page.waitForTimeout(200);
+  await page.waitForFunction(
+    ([x, y, z]) => window.__flockxr.controllers().some((c) => Math.hypot(c[0] - x, c[1] - y, c[2] - z) < 0.01),
+    p,
+    { timeout: 20000 },
+  );
 }
 
 test('an emulated Quest 3 grabs the marker and drags the team', async (t) => {
@@ -54,7 +65,11 @@ test('an emulated Quest 3 grabs the marker and drags the team', async (t) => {
   assert.equal(moved.lastError, null);
   await page.screenshot({ path: join(artifacts, 'xr_drag.png') });
 
-  const desk = await openApp(browser, server.url, { role: 'operator', name: 'desk' });
+  // Its own browser: a second page in the headset's browser would put the headset's page in the
+  // background, where Chromium throttles its timers and the lease's keep-alives.
+  const deskBrowser = await launchBrowser();
+  t.after(() => deskBrowser.close());
+  const desk = await openApp(deskBrowser, server.url, { role: 'operator', name: 'desk' });
   const deskJoined = await waitForSummary(desk.page, (s) => s.memberId !== null && s.holder === moved.memberId, 'the desk page sees the headset holding', 10000, desk.logs);
   await desk.page.click('#btn-take');
   await waitForSummary(
@@ -65,8 +80,9 @@ test('an emulated Quest 3 grabs the marker and drags the team', async (t) => {
     logs,
   );
   await page.evaluate(() => window.__iwer.controllers.right.updateButtonValue('a-button', 1));
-  await page.waitForTimeout(300);
+  await frames(page);
   await page.evaluate(() => window.__iwer.controllers.right.updateButtonValue('a-button', 0));
+  await frames(page);
   await waitForSummary(desk.page, (s) => s.iHold, 'the desk page holding after the A button', 5000, desk.logs);
   await waitForSummary(page, (s) => !s.iHold && s.xrPanel.some((line) => /control: desk/.test(line)), 'the panel showing desk in control', 5000, logs);
 });

@@ -34,15 +34,7 @@ source "$root/tests/support/processes.sh"
 cpu_ticks() { awk '{print $14 + $15}' "/proc/$1/stat"; }
 hz=$(getconf CLK_TCK)
 
-"$server" --scenario "$work/scenario.yaml" --port 0 --dds-domain "$domain" --run-for $((seconds + 60)) > "$work/server.log" 2>&1 &
-server_pid=$!; pids+=("$server_pid")
-port=""
-for _ in $(seq 1 100); do
-  port=$(grep -o 'http://127.0.0.1:[0-9]*' "$work/server.log" | head -1 | cut -d: -f3 || true)
-  [ -n "$port" ] && break
-  sleep 0.1
-done
-[ -n "$port" ] || { cat "$work/server.log"; exit 1; }
+start_server --scenario "$work/scenario.yaml" --dds-domain "$domain" --run-for $((seconds + 60))
 "$dronesim" --scenario "$work/scenario.yaml" --domain "$domain" --quiet > "$work/dronesim.log" 2>&1 &
 sim_pid=$!; pids+=("$sim_pid")
 for _ in $(seq 1 300); do [ "$(grep -c "joined" "$work/server.log")" -ge "$n" ] && break; sleep 0.1; done

@@ -7,18 +7,9 @@
 # through the real server, sockets and actors.
 set -euo pipefail
 server="$1"; client="$2"; scenario="$3"; offline="${4:-}"
-work="$(mktemp -d)"
-cleanup() { if [ -n "${pid:-}" ]; then kill "$pid" 2>/dev/null || true; fi; wait 2>/dev/null || true; rm -rf "$work"; }
-trap cleanup EXIT
-
-"$server" --scenario "$scenario" --address 127.0.0.1 --port 0 --run-for 120 > "$work/server.log" 2>&1 &
-pid=$!
-for _ in $(seq 1 100); do
-  port=$(grep -o 'http://127.0.0.1:[0-9]*' "$work/server.log" | head -1 | cut -d: -f3 || true)
-  [ -n "$port" ] && break
-  sleep 0.1
-done
-[ -n "$port" ] || { echo "the server did not start"; cat "$work/server.log"; exit 1; }
+source "$(dirname "$0")/../support/processes.sh"
+start_server --scenario "$scenario" --run-for 120
+pid=$server_pid
 
 "$client" --port "$port" --role spectator --take-control --duration 3 --quiet > "$work/spectator.log" 2>&1 || true
 grep -q "error Unauthorized: spectators cannot take control" "$work/spectator.log" || { cat "$work/spectator.log"; exit 1; }

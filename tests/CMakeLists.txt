@@ -100,6 +100,24 @@ set_tests_properties(
   "dds: malformed samples on the domain are refused and counted, the server goes on"
   PROPERTIES ENVIRONMENT "${FLOCKXR_DDS_TEST_ENV}" TIMEOUT 180)
 
+# Faults: kill -9 of the server while the fleet flies over DDS (failsafe hover, restart, rejoin).
+add_test(NAME "dds: a killed server leaves every drone hovering within 0.6 s; after a restart the operator and drones are back"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds/server_kill_test.sh $<TARGET_FILE:flockxr-server>
+                 $<TARGET_FILE:flockxr-dronesim> $<TARGET_FILE:flockxr-client> ${FLOCKXR_SCENARIOS} 61)
+set_tests_properties("dds: a killed server leaves every drone hovering within 0.6 s; after a restart the operator and drones are back"
+  PROPERTIES ENVIRONMENT "${FLOCKXR_DDS_TEST_ENV}" TIMEOUT 120)
+
+# The soak's short form (60 s): churning members, handovers, a non-reader, dronesim killed and
+# restarted; the long form is `tests/soak/soak.sh ... 600 ...` (docs/RELIABILITY.md).
+find_package(CLI11 REQUIRED)
+add_executable(flockxr-soak-clients soak/soak_clients.cpp)
+target_link_libraries(flockxr-soak-clients PRIVATE flockxr_ws_client flockxr_wire_generated CLI11::CLI11 flockxr::options)
+add_test(NAME "soak: 60 s of churning members, handovers, a non-reader and a killed dronesim; RSS and descriptors bounded"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/soak/soak.sh $<TARGET_FILE:flockxr-server> $<TARGET_FILE:flockxr-dronesim>
+                 $<TARGET_FILE:flockxr-soak-clients> ${FLOCKXR_SCENARIOS} 60 62)
+set_tests_properties("soak: 60 s of churning members, handovers, a non-reader and a killed dronesim; RSS and descriptors bounded"
+  PROPERTIES ENVIRONMENT "${FLOCKXR_DDS_TEST_ENV}" TIMEOUT 150 LABELS soak)
+
 # The containers' entry point and configuration, outside a container.
 add_test(NAME "deploy: the entrypoint runs server and fleet from the container configuration; /healthz passes"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deploy/entrypoint_test.sh $<TARGET_FILE:flockxr-server>

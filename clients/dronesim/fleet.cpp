@@ -86,8 +86,8 @@ void Fleet::step(double dt_s, double now_s) {
     Drone& d = *dp;
     const sim::DroneCommand command = d.failsafe.active(now_s, d.state);
     if (config_.verbose && d.failsafe.engaged() && !d.was_engaged)
-      std::printf("dronesim: '%s' failsafe: no command for %.2f s, hovering at (%.2f, %.2f, %.2f)\n", d.id.c_str(),
-                  config_.failsafe_timeout_s, command.p.x(), command.p.y(), command.p.z());
+      std::printf("dronesim: '%s' failsafe: no command for %.2f s, hovering at (%.2f, %.2f, %.2f), wall clock %.3f s\n",
+                  d.id.c_str(), config_.failsafe_timeout_s, command.p.x(), command.p.y(), command.p.z(), wall);
     d.was_engaged = d.failsafe.engaged();
     sim::step_drone(d.state, command, config_.scenario.dynamics, dt_s);
     sim::yaw_toward_velocity(d.state, dt_s);

@@ -15,7 +15,9 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <optional>
+#include <thread>
 
 namespace fb = flockxr::wire;
 using namespace flockxr;
@@ -50,7 +52,7 @@ int main(int argc, char** argv) {
   std::string script_path, record_path, drones_path, metrics_path;
   int port = 8080;
   double duration_s = 30.0;
-  bool take_control = false, quiet = false, tls = false;
+  bool take_control = false, quiet = false, tls = false, reconnect = false;
   app.add_option("--host", host)->capture_default_str();
   app.add_option("--port", port)->capture_default_str()->check(CLI::Range(1, 65535));
   app.add_option("--session", session_name)->capture_default_str();
@@ -68,6 +70,8 @@ int main(int argc, char** argv) {
   app.add_option("--duration", duration_s, "Seconds to stay (the script also ends at the scenario's goal)")->capture_default_str();
   app.add_flag("--quiet", quiet, "Print only the summary");
   app.add_flag("--tls", tls, "wss:// (the server's certificate is not verified)");
+  app.add_flag("--reconnect", reconnect,
+               "When the connection drops, join again every 0.5 s until --duration ends (and take control again)");
   CLI11_PARSE(app, argc, argv);
 
   std::optional<sim::Scenario> scenario;
@@ -107,17 +111,28 @@ int main(int argc, char** argv) {
     drones_csv.precision(15);
   }
 
-  client::WsClient ws;
-  if (const auto e = ws.connect(host, static_cast<unsigned short>(port), "/ws", tls); !e.empty()) {
-    std::cerr << "flockxr-client: " << e << "\n";
-    return 1;
-  }
   protocol::Hello hello;
   hello.session = session_name;
   hello.role = role_of(role);
   hello.token = token;
   hello.name = name;
-  ws.send(hello);
+  auto ws = std::make_unique<client::WsClient>();
+  if (const auto e = ws->connect(host, static_cast<unsigned short>(port), "/ws", tls); !e.empty()) {
+    std::cerr << "flockxr-client: " << e << "\n";
+    return 1;
+  }
+  ws->send(hello);
+  std::size_t rejoins = 0;
+  // A new connection and hello after the server went away; false while it is not back.
+  auto rejoin = [&] {
+    auto fresh = std::make_unique<client::WsClient>();
+    if (!fresh->connect(host, static_cast<unsigned short>(port), "/ws", tls).empty()) return false;
+    fresh->send(hello);
+    ws = std::move(fresh);
+    ++rejoins;
+    std::cout << "reconnected to " << host << ":" << port << std::endl;
+    return true;
+  };
 
   std::optional<sim::ScriptedOperator> person;
   if (scenario) person.emplace(scenario->operator_script);
@@ -134,15 +149,22 @@ int main(int argc, char** argv) {
   const auto end = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(duration_s));
   auto next_keep_alive = start, next_print = start;
 
-  while (Clock::now() < end && !ws.closed() && !reached) {
-    if (auto bytes = ws.receive(std::chrono::milliseconds(20))) {
+  while (Clock::now() < end && !reached) {
+    if (ws->closed()) {
+      if (!reconnect) break;
+      holding = false;
+      std::this_thread::sleep_for(std::chrono::milliseconds(500));
+      rejoin();
+      continue;
+    }
+    if (auto bytes = ws->receive(std::chrono::milliseconds(20))) {
       ++frames;
       const auto* e = fb::GetEnvelope(bytes->data());
       switch (e->message_type()) {
         case fb::Message::Welcome:
           member = e->message_as_Welcome()->member_id();
           std::cout << "joined session '" << session_name << "' as " << role << " (member " << member << ")\n";
-          if (take_control) ws.send(protocol::TakeControl{protocol::ControlAction::kAcquire, 0, 0});
+          if (take_control) ws->send(protocol::TakeControl{protocol::ControlAction::kAcquire, 0, 0});
           break;
         case fb::Message::ControlStatus: {
           const auto* s = e->message_as_ControlStatus();
@@ -177,7 +199,7 @@ int main(int argc, char** argv) {
           last_team_t = t->time_s();
           if (person && holding) {
             marker = person->update(dt, bar, plan_point(plan, bar, person->current_lead_m()));
-            ws.send(protocol::UserTarget{epoch, marker, person->velocity()});
+            ws->send(protocol::UserTarget{epoch, marker, person->velocity()});
             reached = (bar - scenario->goal).norm() <= scenario->loop.goal_tolerance_m;
             if (run && t->drones()) {
               std::vector<Eigen::Vector3d> drones;
@@ -208,7 +230,7 @@ int main(int argc, char** argv) {
     }
     const auto now = Clock::now();
     if (holding && now >= next_keep_alive) {
-      ws.send(protocol::TakeControl{protocol::ControlAction::kKeepAlive, epoch, 0});
+      ws->send(protocol::TakeControl{protocol::ControlAction::kKeepAlive, epoch, 0});
       next_keep_alive = now + std::chrono::milliseconds(500);
     }
     if (!quiet && now >= next_print) {
@@ -218,9 +240,10 @@ int main(int argc, char** argv) {
       next_print = now + std::chrono::seconds(1);
     }
   }
-  if (holding) ws.send(protocol::TakeControl{protocol::ControlAction::kRelease, epoch, 0});
-  std::printf("summary: %zu frames, %zu team states, %zu errors, map %zu voxels, %s\n", frames, team_states, errors, voxels,
-              reached ? "reached the goal" : (ws.closed() ? "the server closed the connection" : "time is up"));
+  if (holding) ws->send(protocol::TakeControl{protocol::ControlAction::kRelease, epoch, 0});
+  std::printf("summary: %zu frames, %zu team states, %zu errors, %zu reconnections, map %zu voxels, %s\n", frames,
+              team_states, errors, rejoins, voxels,
+              reached ? "reached the goal" : (ws->closed() ? "the server closed the connection" : "time is up"));
   if (run) {
     if (const auto e = run->write_csv(metrics_path); !e.empty()) {
       std::cerr << "flockxr-client: " << e << "\n";
@@ -232,5 +255,5 @@ int main(int argc, char** argv) {
                 run->samples(), m.distance_traveled_m, m.time_to_goal_s, m.min_obstacle_distance_m,
                 m.min_inter_agent_distance_m, m.mean_user_force_n, metrics_path.c_str());
   }
-  return ws.closed() && !reached ? 1 : 0;
+  return ws->closed() && !reached ? 1 : 0;
 }

@@ -1,13 +1,11 @@
 #include "mission.hpp"
 
-#include "admittance/core/admittance_controller.hpp"
 #include "map/core/occupancy_map.hpp"
 #include "planner/core/planner.hpp"
 #include "sim/core/depth_sensor.hpp"
 #include "sim/core/drone_dynamics.hpp"
 #include "sim/core/scripted_operator.hpp"
-#include "team/core/control_loop.hpp"
-#include "team/core/replanning.hpp"
+#include "team/core/control_round.hpp"
 
 #include <Eigen/Geometry>
 
@@ -21,33 +19,11 @@ const char* to_string(Condition c) { return c == Condition::kBaseline ? "baselin
 
 namespace {
 
-/// The fused map as the control loop's voxel source.
-class MapVoxels final : public team::VoxelSource {
- public:
-  explicit MapVoxels(const map::OccupancyMap& map) : map_(map) {}
-  void occupied_within(const Eigen::Vector3d& c, double r, std::vector<Eigen::Vector3d>& out) const override {
-    const auto found = map_.occupied_within(c, r);
-    out.insert(out.end(), found.begin(), found.end());
-  }
-
- private:
-  const map::OccupancyMap& map_;
-};
-
 Eigen::Isometry3d body_pose(const sim::DroneState& d) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.translate(d.p);
   T.rotate(Eigen::AngleAxisd(d.yaw_rad, Eigen::Vector3d::UnitZ()));
   return T;
-}
-
-/// The camera turns toward the direction of travel at a bounded yaw rate.
-void turn_toward_motion(sim::DroneState& d, double dt) {
-  const Eigen::Vector2d v = d.v.head<2>();
-  if (v.norm() < 0.1) return;
-  constexpr double kYawRate = M_PI / 3.0;  // 60 deg/s
-  const double error = std::remainder(std::atan2(v.y(), v.x()) - d.yaw_rad, 2.0 * M_PI);
-  d.yaw_rad += std::clamp(error, -kYawRate * dt, kYawRate * dt);
 }
 
 }  // namespace
@@ -62,8 +38,8 @@ RunLog run_mission(const sim::Scenario& sc, Condition condition, unsigned seed) 
   if (condition == Condition::kBaseline) planner_config.rho_usr = 0.0;
   const planner::Planner planner(planner_config);
   map::OccupancyMap map(sc.map);
-  const MapVoxels voxels(map);
-  team::ControlLoop control(sc.control);
+  // The server's loop: the same round, its plans and its local copy of the map answered at once.
+  team::ControlRound round(sim::round_config(sc));
   sim::ScriptedOperator person(sc.operator_script);
   const sim::DepthSensor sensor(sc.sensor);
   std::mt19937 rng(seed);
@@ -76,21 +52,15 @@ RunLog run_mission(const sim::Scenario& sc, Condition condition, unsigned seed) 
     drones.push_back(d);
   }
   const std::size_t n = drones.size();
-  std::vector<team::AgentState> agents(n);
-  const double dt = 1.0 / sc.loop.control_rate_hz;
+  const double dt = round.period_s();
   const double cloud_period = 1.0 / sc.sensor.rate_hz;
-  double next_cloud = 0.0, next_plan = 0.0;
-  Eigen::Vector3d planned_force = Eigen::Vector3d::Zero();
+  double next_cloud = 0.0;
   const auto steps = static_cast<std::size_t>(std::ceil(sc.loop.max_duration_s / dt));
 
   for (std::size_t k = 0; k <= steps; ++k) {
     const double t = static_cast<double>(k) * dt;
-    Eigen::Vector3d p_bar = Eigen::Vector3d::Zero(), v_bar = Eigen::Vector3d::Zero();
-    for (std::size_t i = 0; i < n; ++i) {
-      agents[i] = {drones[i].p, drones[i].v};
-      p_bar += drones[i].p / static_cast<double>(n);
-      v_bar += drones[i].v / static_cast<double>(n);
-    }
+    for (std::size_t i = 0; i < n; ++i) round.report(i, team::DroneOdometry{drones[i].p, drones[i].v, drones[i].yaw_rad}, t);
+    const Eigen::Vector3d p_bar = round.barycentre();
     if ((p_bar - sc.goal).norm() <= sc.loop.goal_tolerance_m) {
       log.reached_goal = true;
       log.time_to_goal_s = t;
@@ -106,49 +76,40 @@ RunLog run_mission(const sim::Scenario& sc, Condition condition, unsigned seed) 
       next_cloud += cloud_period;
     }
 
-    const auto plan_point = control.reference().point_ahead(person.current_lead_m());
+    const auto plan_point = round.reference().point_ahead(person.current_lead_m());
     const Eigen::Vector3d& marker = person.update(dt, p_bar, plan_point);
-    const Eigen::Vector3d pull = admittance::user_force(marker, person.velocity(), p_bar, v_bar, sc.control.user);
-    if (t + 1e-9 >= next_plan ||
-        team::pull_changed(pull, planned_force, sc.loop.replan_force_angle_deg, sc.loop.replan_force_change_n)) {
-      planner::PlanRequest request;
-      request.start = team::replan_start(control.reference(), p_bar, v_bar, sc.loop.replan_from_team_m);
-      request.start.p.z() = std::clamp(request.start.p.z(), planner_config.z_min_m, planner_config.z_max_m);
-      request.final_goal = sc.goal;
-      request.user_force_n = pull;
+    round.set_marker(team::Marker{marker, person.velocity()});
+
+    const auto needs = round.begin(dt);
+    if (needs.voxels) round.accept_voxels(map.occupied_within(needs.voxels->center, needs.voxels->radius_m));
+    if (needs.plan) {
       const auto t0 = std::chrono::steady_clock::now();
-      const auto result = planner.plan(request, map);
+      const auto result = planner.plan(*needs.plan, map);
       log.plan_ms_total += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
       ++log.plans;
-      if (result.has_trajectory()) {
-        control.set_plan(result.trajectory, p_bar);
-      } else {
-        ++log.failed_plans;  // keep following the previous plan
-      }
-      planned_force = pull;
-      next_plan = t + sc.loop.replan_period_s;
+      if (!result.has_trajectory()) ++log.failed_plans;  // the round keeps following the previous plan
+      round.accept_plan(result);
     }
+    const auto& result = round.control();
 
-    const auto step = control.step(agents, team::Marker{marker, person.velocity()}, &voxels, dt);
-
+    const auto report = round.report();
     Sample s;
     s.t_s = t;
-    s.p_bar = p_bar;
-    s.p_r = step.p_r;
-    s.p_c = step.p_c;
+    s.p_bar = report.p_bar;
+    s.p_r = report.p_r;
+    s.p_c = report.p_c;
     s.marker = marker;
-    s.user_force_n = step.user_force_n.norm();
+    s.user_force_n = report.user_force_n.norm();
+    for (const auto& d : report.drones) s.drones.push_back(d.odometry.p);
     for (std::size_t i = 0; i < n; ++i) {
-      s.drones.push_back(drones[i].p);
-      s.obstacle_distance_m.push_back(sc.world.distance_to_obstacles(drones[i].p));
-      for (std::size_t j = i + 1; j < n; ++j) s.pair_distance_m.push_back((drones[i].p - drones[j].p).norm());
+      s.obstacle_distance_m.push_back(sc.world.distance_to_obstacles(s.drones[i]));
+      for (std::size_t j = i + 1; j < n; ++j) s.pair_distance_m.push_back((s.drones[i] - s.drones[j]).norm());
     }
     log.samples.push_back(std::move(s));
 
-    for (std::size_t i = 0; i < n; ++i) {
-      const auto& c = step.commands[i];
-      sim::step_drone(drones[i], sim::DroneCommand{c.p, c.v, c.a}, sc.dynamics, dt);
-      turn_toward_motion(drones[i], dt);
+    for (const auto& c : result.commands) {
+      sim::step_drone(drones[c.slot], sim::DroneCommand{c.command.p, c.command.v, c.command.a}, sc.dynamics, dt);
+      sim::yaw_toward_velocity(drones[c.slot], dt);  // the camera turns toward the direction of travel
     }
   }
   return log;

@@ -39,10 +39,12 @@ struct RunLog {
   double plan_ms_total = 0.0;
 };
 
-/// Runs the scenario closed-loop, faster than real time and deterministic for a seed:
-/// simulated drones with depth sensors fill the map (which starts empty), the planner replans
-/// on its period (and early when the pull changes), the control loop turns the scripted
-/// operator's marker and the plan into commands, the drones' dynamics follow them.
+/// Runs the scenario closed-loop, faster than real time: simulated drones with depth sensors
+/// fill the map (which starts empty), and the server's own control round
+/// (team::ControlRound, as the team actor drives it) turns the scripted operator's marker and
+/// the plans into commands, its plan requests and map queries answered at once; the drones'
+/// dynamics follow the commands. Deterministic for a seed while no plan hits the planner's
+/// max_time_ms (a loaded machine can make a search stop earlier).
 RunLog run_mission(const sim::Scenario& scenario, Condition condition, unsigned seed);
 
 }  // namespace flockxr::experiment

@@ -2,6 +2,10 @@
 # on the straight line to the goal G = [5.5, -0.1] m, perception 3 m at 0.2 m voxels,
 # replanning every 2 s, the loop at 50 Hz. Units: metres, seconds, newtons, degrees.
 # Every key is optional except goal and drones; omitted keys keep the documented defaults.
+# Another scenario can derive from this one (fleet.yaml, mixed.yaml): `base: paper.yaml` and only
+# the keys that differ. Mappings merge key by key, any other value (lists too) replaces the base's,
+# `drones` entries merge into the base's drone with the same id (new ids are appended); see
+# actors/sim/scenario/scenario_base.hpp.
 name: paper
 
 goal: [5.5, -0.1, 1.0]          # final goal G at flight height [m]
@@ -66,7 +70,7 @@ user_force:                      # F_usr = Kp (p_u - p_bar) + Kd (v_u - v_bar), 
   kd_n_s_per_m: 1.0
   max_force_n: 10.0
 
-repulsion:                       # eq. 3
+repulsion:                       # eq. 3: F_rep on the migration point, and the profile of the planner's J_c
   max_force_n: 25.0              # F_s
   decay_per_m: 0.55              # lambda
   horizon_m: 3.0                 # h

@@ -21,15 +21,7 @@ EmbeddedSession spawn_embedded_session(caf::actor_system& system, const sim::Sce
   s.map = system.spawn(actors::map_actor, actors::MapActorConfig{sc.map, 0.2});
   s.planner = system.spawn(actors::planner_actor, sc.planner, s.map);
 
-  actors::TeamActorConfig team;
-  team.control = sc.control;
-  team.loop = sc.loop;
-  team.z_min_m = sc.planner.z_min_m;
-  team.z_max_m = sc.planner.z_max_m;
-  team.goal = sc.goal;
-  team.drones = sc.drones.size();
-  for (const auto& d : sc.drones) team.drone_ids.push_back(d.id);
-  s.team = system.spawn(actors::team_actor, team, s.planner, s.map);
+  s.team = system.spawn(actors::team_actor, sim::round_config(sc), s.planner, s.map);
   if (!session_config.goal) session_config.goal = sc.goal;
   s.session = system.spawn(actors::session_actor, std::move(session_config), s.team, s.map);
   caf::anon_send(s.team, actors::subscribe_atom::value, s.session);

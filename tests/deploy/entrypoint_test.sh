@@ -3,16 +3,10 @@
 # configuration (TLS, self-signed) on a free port, `entrypoint.sh dronesim` with the fleet
 # scenario, both through the containers' Cyclone XML (here on the loopback interface and
 # domain $4); the fleet's drones join, `entrypoint.sh healthcheck` passes on /healthz, a
-# missing configuration is refused. Also: the deploy scenarios differ from paper.yaml only in
-# their `link` keys and header comments.
+# missing configuration is refused.
 set -euo pipefail
 server="$1"; dronesim="$2"; deploy="$3"; domain="$4"
 source "$(dirname "$0")/../support/processes.sh"
-
-for s in fleet mixed; do
-  diff <(grep -v '^#' "$deploy/scenarios/$s.yaml" | sed 's/, link: dds}/}/') <(grep -v '^#' "$deploy/scenarios/paper.yaml") \
-    || { echo "deploy/scenarios/$s.yaml drifted from paper.yaml"; exit 1; }
-done
 
 port=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
 unset CYCLONEDDS_URI

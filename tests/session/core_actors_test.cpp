@@ -147,6 +147,41 @@ CAF_TEST(the team steps as soon as every drone reported and turns a user_target 
   sched.run();
 }
 
+CAF_TEST(a drone its link reports lost leaves the team at once and is shown lost while the others are commanded) {
+  auto planner = sys.spawn(no_planner);
+  auto map = sys.spawn(map_actor, MapActorConfig{{}, 0.2});
+  TeamActorConfig config;
+  config.drones = 3;
+  config.drone_ids = {"a", "b", "c"};
+  auto team = sys.spawn(team_actor, config, planner, map);
+  sched.run();
+  self->send(team, subscribe_atom::value, sink);
+  sim::DroneState d;
+  for (std::size_t i = 0; i < 3; ++i) {
+    d.p = Eigen::Vector3d(i == 1 ? 5.0 : static_cast<double>(i), 0, 1);
+    self->send(team, odom_atom::value, i, d, 0.0);
+  }
+  sched.run();
+  CAF_REQUIRE(!frames->of(fb::Message::TeamState).empty());
+  self->send(team, lost_atom::value, std::size_t{1});
+  for (const std::size_t i : {std::size_t{0}, std::size_t{2}}) {
+    d.p = Eigen::Vector3d(static_cast<double>(i), 0, 1);
+    self->send(team, odom_atom::value, i, d, 0.0);
+  }
+  sched.run();
+  sched.trigger_timeouts();  // the test clock stands still: the fallback timer runs the round
+  sched.run();
+  const auto states = frames->of(fb::Message::TeamState);
+  const auto* t = states.back()->message_as_TeamState();
+  CAF_REQUIRE_EQUAL(t->drones()->size(), 3u);
+  CAF_CHECK(t->drones()->Get(1)->lost());
+  CAF_CHECK(!t->drones()->Get(0)->lost());
+  CAF_CHECK_EQUAL(t->commanded()->size(), 2u);
+  CAF_CHECK_EQUAL(t->barycenter()->x(), 1.0);  // (0 + 2) / 2: the lost drone's last position is out
+  for (auto& a : {team, map, planner}) anon_send_exit(a, caf::exit_reason::user_shutdown);
+  sched.run();
+}
+
 CAF_TEST(the planner asks the map for its window and answers with a plan around the wall) {
   auto map = sys.spawn(map_actor, MapActorConfig{{}, 0.2});
   planner::PlannerConfig config;

@@ -2,11 +2,16 @@
 #include "sim/core/drone_dynamics.hpp"
 #include "sim/core/scripted_operator.hpp"
 #include "sim/core/world.hpp"
+#include "admittance/core/repulsion.hpp"
+#include "planner/core/cost_terms.hpp"
 #include "sim/scenario/scenario.hpp"
 
 #include <doctest/doctest.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 
 using namespace flockxr::sim;
@@ -153,4 +158,148 @@ TEST_CASE("scenario errors name the key and the reason") {
   r = parse_scenario("goal: [1, 2, 3\n");
   CHECK_FALSE(r.error.empty());
   CHECK(load_scenario("/nonexistent.yaml").error.find("cannot be opened") != std::string::npos);
+}
+
+namespace {
+
+/// A directory of scenario files for one test, removed at the end.
+struct ScenarioDir {
+  explicit ScenarioDir(const std::string& name)
+      : path(std::filesystem::temp_directory_path() / ("flockxr_sim_test_" + name + "_" + std::to_string(::getpid()))) {
+    std::filesystem::create_directories(path);
+  }
+  ~ScenarioDir() { std::filesystem::remove_all(path); }
+  std::string write(const std::string& file, const std::string& text) const {
+    std::ofstream(path / file) << text;
+    return (path / file).string();
+  }
+  std::filesystem::path path;
+};
+
+const char* const kBase =
+    "name: base\n"
+    "goal: [5, 0, 1]\n"
+    "drones:\n"
+    "  - {id: a, position: [0, 0, 1]}\n"
+    "  - {id: b, position: [0, 1.5, 1], yaw_deg: 90}\n"
+    "world:\n"
+    "  boxes:\n"
+    "    - {min: [2, 1, 0], max: [3, 2, 2]}\n"
+    "    - {min: [2, -2, 0], max: [3, -1, 2]}\n"
+    "planner:\n"
+    "  rho_usr: 35.0\n"
+    "  v_max_mps: 0.6\n";
+
+}  // namespace
+
+TEST_CASE("the deploy scenarios derive from paper.yaml and differ from it only by their drones' links") {
+  const auto paper = load_scenario(FLOCKXR_SOURCE_DIR "/deploy/scenarios/paper.yaml");
+  REQUIRE_MESSAGE(paper.scenario.has_value(), paper.error);
+  for (const auto& [file, dds] : {std::pair<std::string, std::size_t>{"fleet.yaml", 3}, {"mixed.yaml", 1}}) {
+    CAPTURE(file);
+    const auto derived = load_scenario(FLOCKXR_SOURCE_DIR "/deploy/scenarios/" + file);
+    REQUIRE_MESSAGE(derived.scenario.has_value(), derived.error);
+    const Scenario& p = *paper.scenario;
+    const Scenario& d = *derived.scenario;
+    REQUIRE(d.drones.size() == p.drones.size());
+    for (std::size_t i = 0; i < p.drones.size(); ++i) {
+      CHECK(d.drones[i].id == p.drones[i].id);
+      CHECK(d.drones[i].position == p.drones[i].position);
+      CHECK(d.drones[i].yaw_rad == p.drones[i].yaw_rad);
+      CHECK(d.drones[i].link == (i < dds ? DroneLink::kDds : DroneLink::kSim));
+    }
+    CHECK(d.name == p.name);
+    CHECK(d.goal == p.goal);
+    CHECK(d.world.boxes().size() == p.world.boxes().size());
+    CHECK(d.planner.rho_usr == p.planner.rho_usr);
+    CHECK(d.loop.replan_period_s == p.loop.replan_period_s);
+    CHECK(d.control.repulsion.max_force_n == p.control.repulsion.max_force_n);
+    CHECK(d.operator_script.steps.size() == p.operator_script.steps.size());
+  }
+}
+
+TEST_CASE("a scenario with a base: mappings merge, lists replace, drones merge by id and new ones are appended") {
+  const ScenarioDir dir("merge");
+  dir.write("base.yaml", kBase);
+  const auto path = dir.write("derived.yaml",
+                              "base: base.yaml\n"
+                              "planner: {rho_usr: 0.0}\n"
+                              "world: {boxes: [{min: [2, 3, 0], max: [3, 4, 2]}]}\n"
+                              "drones:\n"
+                              "  - {id: b, link: dds}\n"
+                              "  - {id: c, position: [-1, 0, 1]}\n");
+  const auto r = load_scenario(path);
+  REQUIRE_MESSAGE(r.scenario.has_value(), r.error);
+  const Scenario& s = *r.scenario;
+  CHECK(s.name == "base");
+  CHECK(s.planner.rho_usr == 0.0);     // overridden
+  CHECK(s.planner.v_max_mps == 0.6);   // kept from the base
+  REQUIRE(s.world.boxes().size() == 1);  // the list replaced
+  CHECK(s.world.boxes()[0].min.y() == 3.0);
+  REQUIRE(s.drones.size() == 3);
+  CHECK(s.drones[0].id == "a");
+  CHECK(s.drones[0].link == DroneLink::kSim);
+  CHECK(s.drones[1].id == "b");
+  CHECK(s.drones[1].link == DroneLink::kDds);
+  CHECK(s.drones[1].position.isApprox(Vector3d(0, 1.5, 1)));  // merged, not replaced
+  CHECK(s.drones[1].yaw_rad == doctest::Approx(M_PI / 2));
+  CHECK(s.drones[2].id == "c");  // appended
+
+  // A base of a base: the chain merges from the deepest.
+  const auto chained = load_scenario(dir.write("chained.yaml", "base: derived.yaml\nplanner: {v_max_mps: 0.4}\n"));
+  REQUIRE_MESSAGE(chained.scenario.has_value(), chained.error);
+  CHECK(chained.scenario->planner.v_max_mps == 0.4);
+  CHECK(chained.scenario->planner.rho_usr == 0.0);
+  CHECK(chained.scenario->drones.size() == 3);
+}
+
+TEST_CASE("errors in a scenario with a base name the file that holds the key, the key's path and its line") {
+  const ScenarioDir dir("errors");
+  std::string base = kBase;
+  base += "  robot_radius_m: wide\n";  // line 13 of base.yaml
+  const auto base_path = dir.write("base.yaml", base);
+  const auto path = dir.write("derived.yaml", "base: base.yaml\nplanner: {rho_usr: 0.0}\n");
+  auto r = load_scenario(path);
+  CHECK(r.error == base_path + ": planner.robot_radius_m: expected a number (line 13)");
+
+  dir.write("base.yaml", kBase);
+  r = load_scenario(dir.write("derived.yaml", "base: base.yaml\nplanner:\n  rho_usr: 0.0\n  tau: 1\n"));
+  CHECK(r.error == path + ": planner.tau: is not a known key (line 4)");
+
+  r = load_scenario(dir.write("derived.yaml", "# a comment\nbase: nope.yaml\n"));
+  CHECK(r.error.find(path + ": base: '") == 0);
+  CHECK(r.error.find("nope.yaml' cannot be opened (line 2)") != std::string::npos);
+
+  r = load_scenario(dir.write("derived.yaml", "base: base.yaml\ndrones: [{position: [0, 0, 1]}]\n"));
+  CHECK(r.error == path + ": drones[0].id: is required (line 2)");
+
+  dir.write("loop_a.yaml", "base: loop_b.yaml\n");
+  dir.write("loop_b.yaml", "base: loop_a.yaml\n");
+  r = load_scenario((dir.path / "loop_a.yaml").string());
+  CHECK(r.error.find("a cycle") != std::string::npos);
+
+  dir.write("broken.yaml", "goal: [1, 2\n");
+  r = load_scenario(dir.write("derived.yaml", "base: broken.yaml\n"));
+  CHECK(r.error.find((dir.path / "broken.yaml").string() + ": ") == 0);
+}
+
+TEST_CASE("a scenario's repulsion block sets eq. 3's profile of both F_rep and the planner's J_c") {
+  const auto r = parse_scenario("goal: [1, 2, 3]\ndrones: [{position: [0, 0, 1]}]\n"
+                                "repulsion: {max_force_n: 12.0, decay_per_m: 0.9, horizon_m: 2.0}\n");
+  REQUIRE_MESSAGE(r.scenario.has_value(), r.error);
+  const Scenario& s = *r.scenario;
+  CHECK(s.planner.proximity.max_force_n == 12.0);
+  CHECK(s.planner.proximity.decay_per_m == 0.9);
+  CHECK(s.planner.proximity.horizon_m == 2.0);
+  const flockxr::planner::ProximityTable j_c(s.planner);
+  for (const double d : {0.0, 0.3, 1.0, 1.9, 2.0, 2.5}) {
+    CAPTURE(d);
+    CHECK(flockxr::planner::proximity_density(d, s.planner) == doctest::Approx(flockxr::admittance::voxel_repulsion(d, s.control.repulsion)));
+    CHECK(j_c(d) == doctest::Approx(flockxr::admittance::voxel_repulsion(d, s.control.repulsion)).epsilon(0.01));
+  }
+  CHECK(flockxr::planner::proximity_density(1.0, s.planner) < 12.0);
+  CHECK(flockxr::planner::proximity_density(2.0, s.planner) == 0.0);
+  // The profile's limits are checked where it is written.
+  const auto bad = parse_scenario("goal: [1, 2, 3]\ndrones: [{position: [0, 0, 1]}]\nrepulsion: {horizon_m: 0}\n");
+  CHECK(bad.error.find("repulsion: horizon_m must be finite and > 0") != std::string::npos);
 }

@@ -7,12 +7,7 @@
 
 namespace flockxr::admittance {
 
-double voxel_repulsion(double d, const RepulsionConfig& c) {
-  const double h = c.horizon_m;
-  if (d >= h) return 0.0;
-  if (d <= 0.0) return c.max_force_n;
-  return c.max_force_n * std::exp(-c.decay_per_m * d) * (1.0 - std::exp(h - d)) / (1.0 - std::exp(h));
-}
+double voxel_repulsion(double d, const RepulsionConfig& c) { return c.at(d); }
 
 namespace {
 

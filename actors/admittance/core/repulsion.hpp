@@ -1,5 +1,7 @@
 #pragma once
 
+#include "planner/core/repulsion_profile.hpp"
+
 #include <Eigen/Core>
 
 #include <span>
@@ -17,12 +19,10 @@ enum class RepulsionAggregation {
   kSumCapped,            ///< the paper's literal sum over all voxels, capped at F_s
 };
 
-/// Obstacle repulsion of eq. 3: per voxel F_ri = (F_s / k) e^(-lambda d) (1 - e^(h - d)),
-/// k = 1 - e^h, pointing from the voxel to the robot; F_s at d = 0, 0 at d >= h.
-struct RepulsionConfig {
-  double max_force_n = 25.0;     ///< F_s [N]
-  double decay_per_m = 0.55;     ///< lambda [1/m]
-  double horizon_m = 3.0;        ///< h [m]: voxels farther away exert nothing
+/// Obstacle repulsion of eq. 3: per voxel a force of eq. 3's profile (the base: F_s,
+/// lambda, h; see planner::RepulsionProfile) of the voxel's surface distance d, pointing from
+/// the voxel to the robot; F_s at d = 0, 0 at d >= h: voxels farther away exert nothing.
+struct RepulsionConfig : planner::RepulsionProfile {
   double voxel_size_m = 0.2;     ///< distances are to the voxel's surface (centre minus half a voxel)
   RepulsionAggregation aggregation = RepulsionAggregation::kNearestPerDirection;
   /// Voxels with centres below this height are the ground [m]: altitude is held by the

@@ -37,19 +37,14 @@ double user_alignment(const Primitive& m, double t_offset_s, const Eigen::Vector
   return user_alignment(m, user_force_n, alignment_weights(m.duration_s, t_offset_s, tau_s));
 }
 
-double proximity_density(double d, const PlannerConfig& c) {
-  const double h = c.proximity_range_m;
-  if (d >= h) return 0.0;
-  if (d <= 0.0) return c.proximity_force_n;
-  return c.proximity_force_n * std::exp(-c.proximity_decay_per_m * d) * (1.0 - std::exp(h - d)) / (1.0 - std::exp(h));
-}
+double proximity_density(double d, const PlannerConfig& c) { return c.proximity.at(d); }
 
 }  // namespace flockxr::planner
 
 namespace flockxr::planner {
 
 ProximityTable::ProximityTable(const PlannerConfig& config) {
-  const auto n = static_cast<std::size_t>(std::ceil(config.proximity_range_m * kPerMetre)) + 2;
+  const auto n = static_cast<std::size_t>(std::ceil(config.proximity.horizon_m * kPerMetre)) + 2;
   table_.resize(n);
   for (std::size_t i = 0; i < n; ++i) table_[i] = static_cast<float>(proximity_density(i / kPerMetre, config));
 }

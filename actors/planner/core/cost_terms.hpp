@@ -33,12 +33,11 @@ std::array<double, kAlignmentNodes> alignment_weights(double duration_s, double 
 double user_alignment(const Primitive& primitive, const Eigen::Vector3d& user_force_n,
                       const std::array<double, kAlignmentNodes>& weights);
 
-/// Obstacle proximity cost density at clearance `distance_m` [N]: eq. 3's magnitude
-/// F_s e^(-lambda d) (1 - e^(h_c - d)) / (1 - e^h_c), F_s at d <= 0, 0 at d >= h_c.
-/// J_c is its integral along the plan [N s].
+/// Obstacle proximity cost density at clearance `distance_m` [N]: eq. 3's profile
+/// (config.proximity, see RepulsionProfile). J_c is its integral along the plan [N s].
 double proximity_density(double distance_m, const PlannerConfig& config);
 
-/// proximity_density tabulated every millimetre up to h_c: one lookup instead of two
+/// proximity_density tabulated every millimetre up to the profile's horizon: one lookup instead of two
 /// exponentials per collision sample.
 class ProximityTable {
  public:

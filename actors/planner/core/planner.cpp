@@ -30,8 +30,7 @@ std::string validate(const PlannerConfig& c) {
   if (!positive(c.tau_s)) return "tau_s must be > 0";
   if (!positive(c.goal_tolerance_m)) return "goal_tolerance_m must be > 0";
   if (!non_negative(c.robot_radius_m)) return "robot_radius_m must be >= 0";
-  if (!non_negative(c.proximity_force_n) || !non_negative(c.proximity_decay_per_m) || !positive(c.proximity_range_m))
-    return "proximity_force_n and proximity_decay_per_m must be >= 0, proximity_range_m > 0";
+  if (const char* why = validate(c.proximity); why[0] != '\0') return std::string("proximity: ") + why;
   if (!std::isfinite(c.z_min_m) || !std::isfinite(c.z_max_m) || !(c.z_min_m < c.z_max_m))
     return "z_min_m must be below z_max_m";
   if (c.max_expansions == 0 || !positive(c.max_time_ms)) return "max_expansions and max_time_ms must be > 0";

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "planner/core/repulsion_profile.hpp"
+
 #include <cstddef>
 #include <string>
 
@@ -41,10 +43,9 @@ struct PlannerConfig {
   double goal_tolerance_m = 0.5;
   /// Radius of the sphere the robot (the team's barycentre) must keep clear [m].
   double robot_radius_m = 0.3;
-  /// Obstacle proximity cost profile: eq. 3's magnitude, F_s e^(-lambda d)(1 - e^(h_c - d))/(1 - e^h_c).
-  double proximity_force_n = 25.0;        ///< F_s [N]
-  double proximity_decay_per_m = 0.55;    ///< lambda [1/m]
-  double proximity_range_m = 3.0;         ///< h_c, where the profile reaches 0 [m]
+  /// The profile of the obstacle cost J_c: eq. 3's, of the clearance. A scenario sets it from
+  /// its `repulsion:` block, the profile of F_rep on the migration point.
+  RepulsionProfile proximity;
   /// Altitude band of the plan [m] (a floor and a ceiling the team must not leave).
   double z_min_m = 0.3;
   double z_max_m = 3.0;

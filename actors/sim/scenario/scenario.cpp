@@ -1,6 +1,7 @@
 #include "sim/scenario/scenario.hpp"
 
 #include "map/core/occupancy_map.hpp"
+#include "sim/scenario/scenario_base.hpp"
 #include "sim/scenario/yaml_section.hpp"
 #include "team/core/team_config.hpp"
 
@@ -140,9 +141,8 @@ void read_repulsion(Section s, admittance::RepulsionConfig& r) {
   else if (mode == "nearest") r.aggregation = admittance::RepulsionAggregation::kNearest;
   else if (mode == "sum_capped") r.aggregation = admittance::RepulsionAggregation::kSumCapped;
   else s.fail("aggregation", "expected nearest_per_direction, nearest or sum_capped");
-  require_positive(s, "horizon_m", r.horizon_m);
-  if (r.max_force_n < 0.0 || r.decay_per_m < 0.0) s.fail("", "max_force_n and decay_per_m must be >= 0");
   s.finish();
+  if (const char* why = planner::validate(static_cast<const planner::RepulsionProfile&>(r)); why[0] != '\0') s.fail("", why);
 }
 
 void read_control(Section& root, team::ControlLoopConfig& c) {
@@ -249,6 +249,7 @@ void read_operator(Section s, OperatorScript& c) {
 Scenario parse_root(const YAML::Node& root_node) {
   Scenario sc;
   Section root(root_node, "");
+  root.get("base");  // merged in by load_layers
   root.read("name", sc.name);
   root.require("goal");
   root.read("goal", sc.goal);
@@ -262,6 +263,8 @@ Scenario parse_root(const YAML::Node& root_node) {
   read_sensor(Section(root.get("sensor"), "sensor"), sc.sensor);
   read_operator(Section(root.get("operator"), "operator"), sc.operator_script);
   root.finish();
+  // One profile for eq. 3: the planner's J_c uses the migration point's F_rep profile.
+  sc.planner.proximity = sc.control.repulsion;
   sc.control.repulsion.voxel_size_m = sc.map.resolution_m;
   sc.control.agent_repulsion.voxel_size_m = sc.map.resolution_m;
   for (const auto& d : sc.drones)
@@ -271,12 +274,34 @@ Scenario parse_root(const YAML::Node& root_node) {
 
 }  // namespace
 
+team::RoundConfig round_config(const Scenario& sc) {
+  team::RoundConfig c;
+  c.control = sc.control;
+  c.loop = sc.loop;
+  c.z_min_m = sc.planner.z_min_m;
+  c.z_max_m = sc.planner.z_max_m;
+  c.goal = sc.goal;
+  c.drones = sc.drones.size();
+  for (const auto& d : sc.drones) c.drone_ids.push_back(d.id);
+  return c;
+}
+
 ScenarioResult parse_scenario(const std::string& text, const std::string& origin) {
   ScenarioResult result;
+  LayeredDocument doc;
   try {
-    result.scenario = parse_root(YAML::Load(text));
+    doc = load_layers(text, origin);
   } catch (const ConfigError& e) {
+    result.error = e.what();  // names the file whose `base:` failed
+    return result;
+  } catch (const YAML::Exception& e) {
     result.error = origin + ": " + e.what();
+    return result;
+  }
+  try {
+    result.scenario = parse_root(doc.root);
+  } catch (const ConfigError& e) {
+    result.error = doc.origin_of(e.node) + ": " + e.what();
   } catch (const YAML::Exception& e) {
     result.error = origin + ": " + e.what();
   }

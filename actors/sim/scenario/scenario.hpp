@@ -6,7 +6,7 @@
 #include "sim/core/drone_dynamics.hpp"
 #include "sim/core/scripted_operator.hpp"
 #include "sim/core/world.hpp"
-#include "team/core/control_loop.hpp"
+#include "team/core/round_config.hpp"
 
 #include <Eigen/Core>
 
@@ -28,21 +28,8 @@ struct DroneSpawn {
   DroneLink link = DroneLink::kSim;  ///< `link: sim | dds`
 };
 
-/// Rates and limits of the closed loop.
-struct LoopConfig {
-  double control_rate_hz = 50.0;   ///< team loop (paper: 50 Hz)
-  double replan_period_s = 2.0;    ///< planner period (paper: every 2 s)
-  /// Replan early when the user force's direction turns by more than this [deg] or its
-  /// magnitude changes by more than replan_force_change_n since the last plan; 0 switches a
-  /// trigger off.
-  double replan_force_angle_deg = 30.0;
-  double replan_force_change_n = 0.5;
-  /// A replan starts on the current plan at p_r (continuous plans) unless the barycentre is
-  /// farther than this from it; then it starts from the barycentre [m].
-  double replan_from_team_m = 1.0;
-  double max_duration_s = 180.0;   ///< a run gives up after this [s]
-  double goal_tolerance_m = 0.5;   ///< the barycentre within this of the goal ends a run [m]
-};
+/// Rates and limits of the closed loop (the team core's; `loop:` in the file).
+using LoopConfig = team::LoopConfig;
 
 /// Everything a run needs: the world, the team, the goal, the operator and every parameter.
 struct Scenario {
@@ -59,16 +46,21 @@ struct Scenario {
   OperatorScript operator_script;
 };
 
+/// The control round's configuration for a scenario's team: its laws, loop, goal, drones
+/// and the planner's altitude band. The server's team actor and the experiment both use it.
+team::RoundConfig round_config(const Scenario& scenario);
+
 /// A scenario or the reason it could not be read (file, line and key).
 struct ScenarioResult {
   std::optional<Scenario> scenario;
   std::string error;
 };
 
-/// Reads a scenario from a YAML file. Unknown keys, wrong types and out-of-range values are
-/// errors that name the key.
+/// Reads a scenario from a YAML file, with its `base:` chain (see scenario_base.hpp). Unknown
+/// keys, wrong types and out-of-range values are errors that name the file, the key's path
+/// and its line.
 ScenarioResult load_scenario(const std::string& path);
-/// The same from YAML text (`origin` names it in errors).
+/// The same from YAML text (`origin` names it in errors; its directory resolves `base:`).
 ScenarioResult parse_scenario(const std::string& yaml_text, const std::string& origin = "<text>");
 
 }  // namespace flockxr::sim

@@ -18,6 +18,10 @@ namespace flockxr::config {
 /// Thrown inside the parsers only; turned into an error string at their edge.
 struct ConfigError : std::runtime_error {
   using std::runtime_error::runtime_error;
+  ConfigError(const std::string& what, YAML::Node at) : std::runtime_error(what), node(std::move(at)) {}
+  /// The node the error is about (undefined when none), so that a document merged from
+  /// several files can name the file that holds it.
+  YAML::Node node;
 };
 
 /// A mapping node that knows its path for messages and refuses keys nobody read.
@@ -111,11 +115,18 @@ class Section {
       if (!read_.count(k)) fail(k, "is not a known key");
     }
   }
+  /// Throws the error `what` about `key` (empty: the section itself) with its path and the
+  /// line of the key's value (or of the section when the key is absent).
   [[noreturn]] void fail(const std::string& key, const std::string& what) const {
+    YAML::Node at = node_;
+    if (!key.empty() && node_ && node_.IsMap()) {
+      const YAML::Node& map = node_;  // const lookup: never inserts the key
+      if (const YAML::Node value = map[key]) at = value;
+    }
     std::ostringstream s;
     s << (path_.empty() ? key : (key.empty() ? path_ : path_ + "." + key)) << ": " << what;
-    if (node_ && node_.Mark().line >= 0) s << " (line " << node_.Mark().line + 1 << ")";
-    throw ConfigError(s.str());
+    if (at && at.Mark().line >= 0) s << " (line " << at.Mark().line + 1 << ")";
+    throw ConfigError(s.str(), at);
   }
   std::string child(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
 

@@ -45,7 +45,7 @@ struct ControlLoopConfig {
   admittance::RepulsionConfig repulsion;        ///< F_rep on the migration point (paper eq. 3)
   /// F_rep,i on each agent: the same law with its own reach and strength, so that drones
   /// keep clear of what is near them without being pushed by everything within 3 m.
-  admittance::RepulsionConfig agent_repulsion{3.0, 0.55, 1.0, 0.2,
+  admittance::RepulsionConfig agent_repulsion{{3.0, 0.55, 1.0}, 0.2,
                                               admittance::RepulsionAggregation::kNearestPerDirection, 0.3};
   TeamConfig team;
 };

@@ -19,6 +19,12 @@ const char* to_string(Condition c) { return c == Condition::kBaseline ? "baselin
 
 namespace {
 
+/// The team counts as settled before the operator takes control when every drone is slower
+/// than this, after at least kMinSettle_s and at most kMaxSettle_s of flight.
+constexpr double kSettledSpeed_mps = 0.05;
+constexpr double kMinSettle_s = 1.0;
+constexpr double kMaxSettle_s = 10.0;
+
 Eigen::Isometry3d body_pose(const sim::DroneState& d) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.translate(d.p);
@@ -54,12 +60,62 @@ RunLog run_mission(const sim::Scenario& sc, Condition condition, unsigned seed) 
   const std::size_t n = drones.size();
   const double dt = round.period_s();
   const double cloud_period = 1.0 / sc.sensor.rate_hz;
-  double next_cloud = 0.0;
-  const auto steps = static_cast<std::size_t>(std::ceil(sc.loop.max_duration_s / dt));
+  double sim_s = 0.0, next_cloud = 0.0;
 
+  // The drones report, their cameras fill the map on the sensor's period.
+  auto sense = [&] {
+    for (std::size_t i = 0; i < n; ++i)
+      round.report(i, team::DroneOdometry{drones[i].p, drones[i].v, drones[i].yaw_rad}, sim_s);
+    if (sim_s + 1e-9 >= next_cloud) {
+      for (const auto& d : drones) {
+        const auto T = body_pose(d);
+        map.insert_cloud(sensor.scan(sc.world, T, rng), T);
+      }
+      next_cloud += cloud_period;
+    }
+  };
+  // The round with its plan and map answered at once, then the drones fly its commands for dt.
+  auto control_and_fly = [&](bool in_run) -> team::TeamReport {
+    const auto needs = round.begin(dt);
+    if (needs.voxels) round.accept_voxels(map.occupied_within(needs.voxels->center, needs.voxels->radius_m));
+    if (needs.plan) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const auto result = planner.plan(*needs.plan, map);
+      if (in_run) {
+        log.plan_ms_total += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        ++log.plans;
+        if (!result.has_trajectory()) ++log.failed_plans;  // the round keeps following the previous plan
+      }
+      round.accept_plan(result);
+    }
+    const auto& result = round.control();
+    auto report = round.report();
+    for (const auto& c : result.commands) {
+      sim::step_drone(drones[c.slot], sim::DroneCommand{c.command.p, c.command.v, c.command.a}, sc.dynamics, dt);
+      sim::yaw_toward_velocity(drones[c.slot], dt);  // the camera turns toward the direction of travel
+    }
+    sim_s += dt;
+    return report;
+  };
+
+  // As in a session, the team is up before the operator takes control: the server's team flies
+  // from its start, an operator joins later. With nobody holding control the formation settles
+  // from its start positions (the team law's spacing, not the scenario's) and the cameras look
+  // around; the run, its clock and its metrics begin when the operator takes control.
+  for (double settled = 0.0; settled < kMaxSettle_s; settled += dt) {
+    sense();
+    round.set_marker(std::nullopt);
+    control_and_fly(false);
+    bool still = settled >= kMinSettle_s;
+    for (const auto& d : drones) still = still && d.v.norm() < kSettledSpeed_mps;
+    if (still) break;
+  }
+
+  const double start = sim_s;
+  const auto steps = static_cast<std::size_t>(std::ceil(sc.loop.max_duration_s / dt));
   for (std::size_t k = 0; k <= steps; ++k) {
-    const double t = static_cast<double>(k) * dt;
-    for (std::size_t i = 0; i < n; ++i) round.report(i, team::DroneOdometry{drones[i].p, drones[i].v, drones[i].yaw_rad}, t);
+    const double t = sim_s - start;
+    sense();
     const Eigen::Vector3d p_bar = round.barycentre();
     if ((p_bar - sc.goal).norm() <= sc.loop.goal_tolerance_m) {
       log.reached_goal = true;
@@ -68,31 +124,11 @@ RunLog run_mission(const sim::Scenario& sc, Condition condition, unsigned seed) 
     }
     log.time_to_goal_s = t;
 
-    if (t + 1e-9 >= next_cloud) {
-      for (const auto& d : drones) {
-        const auto T = body_pose(d);
-        map.insert_cloud(sensor.scan(sc.world, T, rng), T);
-      }
-      next_cloud += cloud_period;
-    }
-
     const auto plan_point = round.reference().point_ahead(person.current_lead_m());
-    const Eigen::Vector3d& marker = person.update(dt, p_bar, plan_point);
+    const Eigen::Vector3d marker = person.update(dt, p_bar, plan_point);
     round.set_marker(team::Marker{marker, person.velocity()});
+    const auto report = control_and_fly(true);
 
-    const auto needs = round.begin(dt);
-    if (needs.voxels) round.accept_voxels(map.occupied_within(needs.voxels->center, needs.voxels->radius_m));
-    if (needs.plan) {
-      const auto t0 = std::chrono::steady_clock::now();
-      const auto result = planner.plan(*needs.plan, map);
-      log.plan_ms_total += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-      ++log.plans;
-      if (!result.has_trajectory()) ++log.failed_plans;  // the round keeps following the previous plan
-      round.accept_plan(result);
-    }
-    const auto& result = round.control();
-
-    const auto report = round.report();
     Sample s;
     s.t_s = t;
     s.p_bar = report.p_bar;
@@ -106,11 +142,6 @@ RunLog run_mission(const sim::Scenario& sc, Condition condition, unsigned seed) 
       for (std::size_t j = i + 1; j < n; ++j) s.pair_distance_m.push_back((s.drones[i] - s.drones[j]).norm());
     }
     log.samples.push_back(std::move(s));
-
-    for (const auto& c : result.commands) {
-      sim::step_drone(drones[c.slot], sim::DroneCommand{c.command.p, c.command.v, c.command.a}, sc.dynamics, dt);
-      sim::yaw_toward_velocity(drones[c.slot], dt);  // the camera turns toward the direction of travel
-    }
   }
   return log;
 }

@@ -26,7 +26,8 @@ struct Sample {
   double user_force_n = 0.0;                 ///< |F_usr|
 };
 
-/// A whole run: samples at the loop rate, plan statistics and whether the goal was reached.
+/// A whole run from the operator's takeover: samples at the loop rate, plan statistics and
+/// whether the goal was reached.
 struct RunLog {
   Condition condition = Condition::kShared;
   unsigned seed = 0;
@@ -43,7 +44,9 @@ struct RunLog {
 /// fill the map (which starts empty), and the server's own control round
 /// (team::ControlRound, as the team actor drives it) turns the scripted operator's marker and
 /// the plans into commands, its plan requests and map queries answered at once; the drones'
-/// dynamics follow the commands. Deterministic for a seed while no plan hits the planner's
+/// dynamics follow the commands. As in a session, the team first settles with nobody holding
+/// control (every drone below 0.05 m/s, 1-10 s); the run's clock and samples start when the
+/// operator takes control, where a client's measurement through the server starts. Deterministic for a seed while no plan hits the planner's
 /// max_time_ms (a loaded machine can make a search stop earlier).
 RunLog run_mission(const sim::Scenario& scenario, Condition condition, unsigned seed);
 

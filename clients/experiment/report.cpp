@@ -43,14 +43,19 @@ const char* kPalette[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e",
 
 std::string write_trace(const std::string& path, const RunLog& log) {
   std::ofstream out(path);
-  out << "t_s,bar_x,bar_y,ref_x,ref_y,pc_x,pc_y,marker_x,marker_y,user_force_n,min_obstacle_m,min_pair_m\n";
+  out << "t_s,bar_x,bar_y,ref_x,ref_y,pc_x,pc_y,marker_x,marker_y,user_force_n,min_obstacle_m,min_pair_m";
+  const std::size_t drones = log.samples.empty() ? 0 : log.samples.front().drones.size();
+  for (std::size_t i = 0; i < drones; ++i) out << ",d" << i << "_x,d" << i << "_y,d" << i << "_z";
+  out << "\n";
   for (const Sample& s : log.samples) {
     double obstacle = 1e9, pair = 1e9;
     for (double d : s.obstacle_distance_m) obstacle = std::min(obstacle, d);
     for (double d : s.pair_distance_m) pair = std::min(pair, d);
     out << fmt(s.t_s, 2) << "," << fmt(s.p_bar.x()) << "," << fmt(s.p_bar.y()) << "," << fmt(s.p_r.x()) << ","
         << fmt(s.p_r.y()) << "," << fmt(s.p_c.x()) << "," << fmt(s.p_c.y()) << "," << fmt(s.marker.x()) << ","
-        << fmt(s.marker.y()) << "," << fmt(s.user_force_n) << "," << fmt(obstacle) << "," << fmt(pair) << "\n";
+        << fmt(s.marker.y()) << "," << fmt(s.user_force_n) << "," << fmt(obstacle) << "," << fmt(pair);
+    for (const auto& p : s.drones) out << "," << fmt(p.x()) << "," << fmt(p.y()) << "," << fmt(p.z());
+    out << "\n";
   }
   return out ? "" : "cannot write " + path;
 }

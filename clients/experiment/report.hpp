@@ -16,7 +16,8 @@ std::string write_tables(const std::string& dir, const std::vector<Metrics>& bas
                          const std::vector<Metrics>& shared);
 
 /// Writes one run's samples as CSV (barycentre, reference p_r, migration point p_c, marker,
-/// |F_usr|, the closest drone-obstacle and drone-drone distances) to `path`.
+/// |F_usr|, the closest drone-obstacle and drone-drone distances, each drone's position) to
+/// `path`.
 std::string write_trace(const std::string& path, const RunLog& log);
 
 /// Writes the Fig. 4 plots of one run per condition: trajectories.svg (coloured by |F_usr|),

@@ -61,6 +61,28 @@ TEST_CASE("a round waits for every live drone, at most every half period, and no
       REQUIRE(round.report(2, DroneOdometry{kTriangle[2], {}, 0.0}, 0.0));
       THEN("the first round is ready at once") { CHECK(round.ready(0.0)); }
     }
+    WHEN("rounds run anyway (the host's fallback timer) while the third is pending") {
+      THEN("nothing steps and nothing is asked until drone_timeout_s, then the team goes on with two") {
+        int rounds = 0;
+        while (true) {
+          REQUIRE(round.report(0, DroneOdometry{kTriangle[0], {}, 0.0}, 0.0));
+          REQUIRE(round.report(1, DroneOdometry{kTriangle[1], {}, 0.0}, 0.0));
+          const auto needs = round.begin(2 * dt);
+          ++rounds;
+          if (needs.live) {
+            CHECK(round.clock_s() > round.config().drone_timeout_s);
+            CHECK(needs.plan);
+            REQUIRE(needs.plan.has_value());
+            CHECK(needs.plan->start.p.head<2>().isApprox(((kTriangle[0] + kTriangle[1]) / 2).head<2>()));
+            CHECK(round.control().commands.size() == 2);
+            break;
+          }
+          CHECK_FALSE(needs.plan);
+          CHECK(round.control().commands.empty());
+          REQUIRE(rounds < 100);
+        }
+      }
+    }
   }
   GIVEN("a first round over three drones") {
     report_all(round, kTriangle);

@@ -81,12 +81,17 @@ RoundNeeds ControlRound::begin(double elapsed_s) {
 
   agents_.clear();
   live_.clear();
+  RoundNeeds needs;
+  // The team starts whole: a first round over part of it would start the migration point and
+  // the first plan at that part's barycentre, and drag the others there. A drone never heard
+  // of holds the start for its first drone_timeout_s, then the team goes on without it.
+  for (std::size_t i = 0; i < slots_.size(); ++i)
+    if (!slots_[i].odometry && clock_s_ <= config_.drone_timeout_s) return needs;
   for (std::size_t i = 0; i < slots_.size(); ++i) {
     if (!live(i)) continue;
     agents_.push_back({slots_[i].odometry->p, slots_[i].odometry->v});
     live_.push_back(i);
   }
-  RoundNeeds needs;
   if (agents_.empty()) return needs;
   needs.live = true;
   const Eigen::Vector3d p_bar = barycentre(), v_bar = mean_velocity();

@@ -103,7 +103,8 @@ class ControlRound {
   /// Starts a round `elapsed_s` [s] after the previous one: advances the clock, takes the
   /// live drones and their barycentre, and says what the round needs (a plan when one is due
   /// on the period, after a new goal or, when configured, a turned or grown pull, and none is
-  /// in flight; the map near the team on its refresh period).
+  /// in flight; the map near the team on its refresh period). Nothing is live while a drone
+  /// never heard of is still pending (its first drone_timeout_s): the team starts whole.
   RoundNeeds begin(double elapsed_s);
   /// The planner's answer to the request in flight: a plan with a trajectory is followed
   /// from now on (the migration point does not jump); one without keeps the current plan.

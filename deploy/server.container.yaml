@@ -18,3 +18,4 @@ dds:
 sessions:
   - name: paper
     scenario: scenarios/fleet.yaml
+    open: [spectator]     # with operator/admin tokens set, spectators still join without one

@@ -18,10 +18,12 @@ limits:                   # per client connection
   rate_limit_per_s: 200   # frames per second a client may send ...
   rate_burst: 400         # ... with this burst; beyond: RateLimited errors
   abuse_limit: 100        # refused frames before the connection is closed
+  max_refused_hellos: 5   # refused hellos (wrong token, closed role, unknown session) before the close
 
 lease:                    # take_control
   stale_after_s: 2.0      # without a keep-alive for this long the lease is freed and the team holds
   status_period_s: 1.0    # every member gets the control status this often (and on every change)
+  takeover_timeout_s: 10.0  # a takeover request the holder does not answer lapses (TakeoverTimedOut)
 
 dds:                      # the drone link, for scenario drones with `link: dds` (see docs/DEPLOY.md)
   domain_id: -1           # DDS domain; -1: CYCLONEDDS_URI's configuration (else 0); --dds-domain overrides
@@ -33,10 +35,12 @@ dds:                      # the drone link, for scenario drones with `link: dds`
 sessions:                 # one entry per session; each has its own team, map, planner and members
   - name: paper           # clients name it in their hello
     scenario: scenarios/paper.yaml   # relative to this file: world, drones, goal, parameters
-    tokens:               # the token each role must present; empty: anyone may join in that role
+    tokens:               # the token each role must present. None at all: every role is open;
+                          # once any role has one, the roles without a token are closed ...
       operator: ""        # environment FLOCKXR_PAPER_OPERATOR_TOKEN overrides
       admin: ""           # FLOCKXR_PAPER_ADMIN_TOKEN
       spectator: ""       # FLOCKXR_PAPER_SPECTATOR_TOKEN
+    open: []              # ... unless listed here, e.g. [spectator]; the server prints the open roles at start
     geofence:             # markers and goals outside are refused (OutOfGeofence) [m]
       min: [-3.0, -5.0, 0.2]
       max: [10.0, 5.0, 3.0]

@@ -124,6 +124,7 @@ int main(int argc, char** argv) {
     std::cout << "flockxr-server: session '" << entry.session.name << "' with " << entry.scenario.drones.size() - over_dds
               << " simulated drones and " << over_dds << " over DDS (" << entry.scenario_path << ")\n";
   }
+  for (const auto& line : server::describe_access(config)) std::cout << "flockxr-server: " << line << "\n";
   if (link)
     std::cout << "flockxr-server: DDS drone link on domain "
               << (config.dds_domain >= 0 ? std::to_string(config.dds_domain) : std::string("of CYCLONEDDS_URI"))

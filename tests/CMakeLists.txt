@@ -27,7 +27,7 @@ doctest_discover_tests(flockxr_sim_tests TEST_PREFIX "sim: ")
 add_test(NAME "experiment: the paper's experiment writes its table and plots"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/experiment/experiment_test.sh $<TARGET_FILE:flockxr-experiment>)
 
-add_executable(flockxr_session_tests session/control_lease_test.cpp)
+add_executable(flockxr_session_tests session/control_lease_test.cpp session/admission_test.cpp session/display_name_test.cpp)
 target_link_libraries(flockxr_session_tests PRIVATE flockxr::session flockxr_doctest_main flockxr::options)
 doctest_discover_tests(flockxr_session_tests TEST_PREFIX "session: ")
 
@@ -54,7 +54,14 @@ target_link_libraries(flockxr_net_tests PRIVATE flockxr_embedded flockxr_net flo
   flockxr_doctest_main flockxr::options)
 doctest_discover_tests(flockxr_net_tests TEST_PREFIX "net: " PROPERTIES TIMEOUT 60)
 
-add_executable(flockxr_server_config_tests server/server_config_test.cpp)
+# Hostile clients (issue 11) over real sockets on 127.0.0.1.
+add_executable(flockxr_hostile_client_tests net/hostile_client_test.cpp)
+target_compile_definitions(flockxr_hostile_client_tests PRIVATE FLOCKXR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(flockxr_hostile_client_tests PRIVATE flockxr_embedded flockxr_net flockxr_ws_client flockxr_wire_generated
+  flockxr_doctest_main flockxr::options)
+doctest_discover_tests(flockxr_hostile_client_tests TEST_PREFIX "net: " PROPERTIES TIMEOUT 60)
+
+add_executable(flockxr_server_config_tests server/server_config_test.cpp server/session_access_config_test.cpp)
 target_compile_definitions(flockxr_server_config_tests PRIVATE FLOCKXR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(flockxr_server_config_tests PRIVATE flockxr_server_config flockxr_doctest_main flockxr::options)
 doctest_discover_tests(flockxr_server_config_tests TEST_PREFIX "server: ")
@@ -78,6 +85,11 @@ add_test(NAME "actors: map deltas and the team loop on the test coordinator" COM
 add_executable(flockxr_drone_link_tests drone/link_core_test.cpp)
 target_link_libraries(flockxr_drone_link_tests PRIVATE flockxr::drone flockxr_doctest_main flockxr::options)
 doctest_discover_tests(flockxr_drone_link_tests TEST_PREFIX "drone link: ")
+
+# The DDS samples' C structs read into the core's views (no DDS traffic).
+add_executable(flockxr_drone_wire_tests drone/link_wire_test.cpp)
+target_link_libraries(flockxr_drone_wire_tests PRIVATE flockxr::dds flockxr_doctest_main flockxr::options)
+doctest_discover_tests(flockxr_drone_wire_tests TEST_PREFIX "drone link: ")
 
 # The DDS drone link between processes, loopback only (Cyclone bound to 127.0.0.1 without
 # multicast); each test has its own domain id so that parallel tests never meet.
@@ -112,8 +124,12 @@ if(FLOCKXR_BUILD_BROWSER_TESTS AND FLOCKXR_BUILD_WEB)
   foreach(name page_loads desktop_drag shared_session xr_drag degrade)
     add_test(NAME "browser: ${name}" COMMAND ${FLOCKXR_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/browser/${name}.test.mjs)
     set_tests_properties("browser: ${name}" PROPERTIES TIMEOUT 180
-      ENVIRONMENT "FLOCKXR_SERVER=$<TARGET_FILE:flockxr-server>;FLOCKXR_ARTIFACTS=${PROJECT_BINARY_DIR}/test-artifacts")
+      ENVIRONMENT "FLOCKXR_SERVER=$<TARGET_FILE:flockxr-server>;FLOCKXR_WEB_ROOT=${FLOCKXR_WEB_TEST_DIST};FLOCKXR_ARTIFACTS=${PROJECT_BINARY_DIR}/test-artifacts")
   endforeach()
+  add_test(NAME "browser: the production build carries no test hooks, the test build does"
+           COMMAND ${FLOCKXR_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/browser/builds.test.mjs)
+  set_tests_properties("browser: the production build carries no test hooks, the test build does" PROPERTIES TIMEOUT 30
+    ENVIRONMENT "FLOCKXR_WEB_DIST=${FLOCKXR_WEB_DIST};FLOCKXR_WEB_TEST_DIST=${FLOCKXR_WEB_TEST_DIST}")
 endif()
 
 # The experiment's metrics from what a client sees over the wire.

@@ -1,12 +1,18 @@
 #include "session/session_actor.hpp"
 
 #include "protocol/codec.hpp"
+#include "session/core/admission.hpp"
+#include "session/core/display_name.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <memory>
 
 namespace flockxr::actors {
 namespace {
+
+/// (lease_due, at [s]): a lease deadline (staleness or a takeover timeout) may be reached.
+using lease_due_atom = caf::atom_constant<caf::atom("leasedue")>;
 
 struct Member {
   caf::actor handle;
@@ -29,8 +35,11 @@ struct SessionState {
   /// Members changed since the last Members frame, and whether one is already scheduled.
   bool members_dirty = false;
   bool members_scheduled = false;
+  /// The deadline [s] the earliest pending lease timer was armed for; none: no timer pending.
+  std::optional<double> lease_timer_at_s;
 
-  SessionState(SessionConfig c, caf::actor t) : config(std::move(c)), team(std::move(t)), lease(config.lease_stale_after_s) {}
+  SessionState(SessionConfig c, caf::actor t)
+      : config(std::move(c)), team(std::move(t)), lease(config.lease_stale_after_s, config.takeover_timeout_s) {}
 };
 
 double seconds_since(caf::event_based_actor* self, const SessionState& s) {
@@ -71,9 +80,51 @@ void broadcast_members(caf::event_based_actor* self, SessionState& s) {
   s.members_dirty = false;
 }
 
-/// Tells the team to hold when nobody controls it any more.
-void hold_if_free(caf::event_based_actor* self, const SessionState& s) {
-  if (!s.lease.held()) self->send(s.team, marker_atom::value, std::optional<team::Marker>{});
+/// Arms a timer for the lease's next deadline unless one fires at or before it already.
+void arm_lease_timer(caf::event_based_actor* self, SessionState& s) {
+  const auto due = s.lease.next_deadline_s();
+  if (!due || (s.lease_timer_at_s && *s.lease_timer_at_s <= *due)) return;
+  s.lease_timer_at_s = *due;
+  // At least 1 us: a deadline that the clock's rounding leaves a hair ahead is checked again
+  // just after, never in a loop at the same instant.
+  const double delay_us = std::max(1.0, std::ceil((*due - seconds_since(self, s)) * 1e6));
+  self->delayed_send(self, std::chrono::microseconds(static_cast<long long>(delay_us)), lease_due_atom::value, *due);
+}
+
+/// After the lease changed: a team whose holder is gone (freed, or handed to a member who has
+/// not commanded yet) holds position; every member sees the new status; the timer follows
+/// the new deadlines.
+void lease_changed(caf::event_based_actor* self, SessionState& s, const session::LeaseStatus& before) {
+  const auto after = s.lease.status();
+  if (after.holder != before.holder || after.epoch != before.epoch || after.takeover_requester != before.takeover_requester) {
+    if (before.holder && after.holder != before.holder) self->send(s.team, marker_atom::value, std::optional<team::Marker>{});
+    broadcast_status(self, s);
+  }
+  arm_lease_timer(self, s);
+}
+
+/// Applies the lease deadlines reached now; a requester whose request lapsed is told.
+void apply_lease_deadlines(caf::event_based_actor* self, SessionState& s) {
+  const auto before = s.lease.status();
+  const auto expiry = s.lease.expire(seconds_since(self, s));
+  if (expiry.request_timed_out)
+    if (const auto it = s.members.find(*expiry.request_timed_out); it != s.members.end())
+      send_error(self, it->second.handle, protocol::ErrorCode::kTakeoverTimedOut,
+                 "the holder did not answer the takeover request within " +
+                     std::to_string(static_cast<int>(std::lround(s.config.takeover_timeout_s))) + " s");
+  lease_changed(self, s, before);
+}
+
+/// The name member `id` shows: `wanted` cleaned of control characters and bounded, or
+/// "member <id>" when nothing is left, made unique among the session's other members.
+std::string display_name(const SessionState& s, session::MemberId id, const std::string& wanted) {
+  std::string name = session::clean_name(wanted);
+  if (name.empty()) name = "member " + std::to_string(id);
+  std::vector<std::string> taken;
+  taken.reserve(s.members.size());
+  for (const auto& [other, m] : s.members)
+    if (other != id) taken.push_back(m.name);
+  return session::unique_name(name, taken);
 }
 
 /// Empty when `p` lies inside the session's geofence, otherwise the reason.
@@ -137,15 +188,12 @@ caf::behavior session_actor(caf::event_based_actor* self, SessionConfig config, 
           send_error(self, member, protocol::ErrorCode::kUnauthorized, "no session named '" + hello.session + "'");
           return 0;
         }
-        const auto token = s.config.tokens.find(hello.role);
-        if (token != s.config.tokens.end() && !token->second.empty() && token->second != hello.token) {
-          send_error(self, member, protocol::ErrorCode::kUnauthorized,
-                     std::string("wrong or missing token for the ") + session::to_string(hello.role) + " role");
+        if (const auto why = session::join_refusal({s.config.tokens, s.config.open_roles}, hello.role, hello.token)) {
+          send_error(self, member, protocol::ErrorCode::kUnauthorized, *why);
           return 0;
         }
         const session::MemberId id = s.next_id++;
-        s.members[id] = Member{member, hello.role, hello.name.empty() ? "member " + std::to_string(id) : hello.name, {},
-                               static_cast<bool>(map)};
+        s.members[id] = Member{member, hello.role, display_name(s, id, hello.name), {}, static_cast<bool>(map)};
         self->send(member, frame_atom::value,
                    protocol::encode_welcome({s.config.name, hello.role, id, seconds_since(self, s)}));
         if (s.goal) self->send(member, frame_atom::value, s.goal);
@@ -163,17 +211,17 @@ caf::behavior session_actor(caf::event_based_actor* self, SessionConfig config, 
       },
       [=](leave_atom, session::MemberId id) {
         auto& s = *state;
-        const bool freed = s.lease.disconnect(id);
+        apply_lease_deadlines(self, s);
+        const auto before = s.lease.status();
+        s.lease.disconnect(id, seconds_since(self, s));
         if (s.members.erase(id) > 0) members_changed(self, s);
-        if (freed) {
-          hold_if_free(self, s);
-          broadcast_status(self, s);
-        }
+        lease_changed(self, s, before);
       },
       [=](control_atom, session::MemberId id, const protocol::TakeControl& m) {
         auto& s = *state;
         const auto member = s.members.find(id);
         if (member == s.members.end()) return;
+        apply_lease_deadlines(self, s);  // a lapsed request is told before anything else happens
         const double now = seconds_since(self, s);
         const session::Role role = member->second.role;
         const auto before = s.lease.status();
@@ -188,12 +236,7 @@ caf::behavior session_actor(caf::event_based_actor* self, SessionConfig config, 
           case protocol::ControlAction::kForceTake: r = s.lease.force_take(id, role, now); break;
         }
         if (!r.ok()) send_error(self, member->second.handle, code_of(r.error), session::to_string(r.error));
-        const auto after = s.lease.status();
-        if (after.holder != before.holder || after.epoch != before.epoch ||
-            after.takeover_requester != before.takeover_requester) {
-          hold_if_free(self, s);
-          broadcast_status(self, s);
-        }
+        lease_changed(self, s, before);
       },
       [=](target_atom, session::MemberId id, const protocol::UserTarget& m) {
         if (admit_command(self, *state, id, m.epoch, m.position, "user_target"))
@@ -216,9 +259,14 @@ caf::behavior session_actor(caf::event_based_actor* self, SessionConfig config, 
         if (state->members_dirty) broadcast_members(self, *state);
       },
       [=](frame_atom, const protocol::Frame& frame) { broadcast(self, *state, frame); },
+      [=](lease_due_atom, double at) {
+        auto& s = *state;
+        if (s.lease_timer_at_s == at) s.lease_timer_at_s.reset();
+        apply_lease_deadlines(self, s);
+      },
       [=](tick_atom) {
         auto& s = *state;
-        if (s.lease.expire(seconds_since(self, s))) hold_if_free(self, s);
+        apply_lease_deadlines(self, s);
         broadcast_status(self, s);
         if (s.config.status_period_s > 0.0)
           self->delayed_send(self, period(s.config), tick_atom::value);

@@ -5,6 +5,7 @@
 
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 
 namespace flockxr::actors {
@@ -12,10 +13,19 @@ namespace flockxr::actors {
 /// A session's settings.
 struct SessionConfig {
   std::string name = "default";
-  /// The token each role must present (an empty token admits anyone in that role).
+  /// The token each role must present (empty: none). When any role has one, a role without
+  /// a token is refused unless it is in open_roles (session/core/admission.hpp).
   std::map<session::Role, std::string> tokens;
+  /// Roles anyone may join without a token although other roles have tokens.
+  std::set<session::Role> open_roles;
+  /// The holder's lease is free (or goes to a pending requester) this long after its last
+  /// keep-alive [s], to the timer's precision (no later than the next message or timer).
   double lease_stale_after_s = 2.0;
-  /// Period of the control status broadcast and lease expiry [s]; 0: only on (tick).
+  /// A takeover request the holder neither grants nor denies lapses after this [s]; the
+  /// requester gets a TakeoverTimedOut error (MAVLink's operator control uses 10 s).
+  double takeover_timeout_s = 10.0;
+  /// Period of the control status broadcast [s]; 0: only on (tick). Lease deadlines have
+  /// their own timer.
   double status_period_s = 1.0;
   /// Markers and goals outside this box [m] are refused (OutOfGeofence); none: no fence.
   std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>> geofence;
@@ -26,7 +36,8 @@ struct SessionConfig {
 };
 
 /// The session actor: members with roles, the control lease, and the gate between the
-/// browsers' commands and the team. Every refusal reaches the member as an Error frame with
+/// browsers' commands and the team. Display names are cleaned and made unique within the
+/// session (the member id stays the identity). Every refusal reaches the member as an Error frame with
 /// its reason; every change of control reaches every member as a ControlStatus frame.
 /// `team` receives (marker, optional<Marker>) and (final, goal): no marker means hold.
 /// `map` (may be invalid) gives each new member a snapshot of the map; the session forwards

@@ -1,5 +1,6 @@
 #include "config/server_config.hpp"
 
+#include "session/core/admission.hpp"
 #include "sim/scenario/yaml_section.hpp"
 
 #include <algorithm>
@@ -23,16 +24,47 @@ std::string env_token(const std::string& session, const char* role) {
   return value ? value : "";
 }
 
+constexpr std::pair<const char*, session::Role> kRoles[] = {
+    {"operator", session::Role::kOperator}, {"admin", session::Role::kAdmin}, {"spectator", session::Role::kSpectator}};
+
 void read_tokens(Section s, actors::SessionConfig& c) {
-  const std::pair<const char*, session::Role> roles[] = {
-      {"operator", session::Role::kOperator}, {"admin", session::Role::kAdmin}, {"spectator", session::Role::kSpectator}};
-  for (const auto& [key, role] : roles) {
+  for (const auto& [key, role] : kRoles) {
     std::string token;
     s.read(key, token);
     if (const auto env = env_token(c.name, key); !env.empty()) token = env;
     c.tokens[role] = token;
   }
   s.finish();
+}
+
+/// `open: [spectator, ...]`: the roles anyone may join although others have tokens.
+void read_open_roles(Section& s, actors::SessionConfig& c) {
+  const auto list = s.get("open");
+  if (!list) return;
+  if (!list.IsSequence()) s.fail("open", "expected a list of roles (spectator, operator, admin)");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    std::string name;
+    try {
+      name = list[i].as<std::string>();
+    } catch (const YAML::Exception&) {
+      s.fail("open[" + std::to_string(i) + "]", "expected a role name");
+    }
+    const auto* found = std::find_if(std::begin(kRoles), std::end(kRoles), [&](const auto& r) { return name == r.first; });
+    if (found == std::end(kRoles)) s.fail("open[" + std::to_string(i) + "]", "'" + name + "' is not a role (spectator, operator, admin)");
+    c.open_roles.insert(found->second);
+  }
+}
+
+/// `limits.max_refused_hellos`: refused hellos on one connection before it is closed.
+void read_hello_limit(Section& s, NetConfig& net) {
+  s.read("max_refused_hellos", net.max_refused_hellos);
+  if (net.max_refused_hellos == 0) s.fail("max_refused_hellos", "must be > 0");
+}
+
+/// The session-level lease keys of the `lease` section (applied to every session).
+void read_takeover_timeout(Section& s, double& takeover_timeout_s) {
+  s.read("takeover_timeout_s", takeover_timeout_s);
+  config::require_positive(s, "takeover_timeout_s", takeover_timeout_s);
 }
 
 ServerConfig parse(const YAML::Node& root_node, const std::filesystem::path& folder) {
@@ -54,6 +86,7 @@ ServerConfig parse(const YAML::Node& root_node, const std::filesystem::path& fol
     s.read("rate_limit_per_s", out.net.rate_limit_per_s);
     s.read("rate_burst", out.net.rate_burst);
     s.read("abuse_limit", out.net.abuse_limit);
+    read_hello_limit(s, out.net);
     config::require_positive(s, "rate_limit_per_s", out.net.rate_limit_per_s);
     config::require_positive(s, "rate_burst", out.net.rate_burst);
     if (out.net.max_frame_bytes < 64) s.fail("max_frame_bytes", "must be at least 64");
@@ -82,11 +115,12 @@ ServerConfig parse(const YAML::Node& root_node, const std::filesystem::path& fol
     if (!web_root.empty()) out.net.web_root = std::filesystem::path(web_root).is_relative() ? folder / web_root : std::filesystem::path(web_root);
     s.finish();
   }
-  double stale = 2.0, status = 1.0;
+  double stale = 2.0, status = 1.0, takeover_timeout = 10.0;
   {
     Section s(root.get("lease"), "lease");
     s.read("stale_after_s", stale);
     s.read("status_period_s", status);
+    read_takeover_timeout(s, takeover_timeout);
     config::require_positive(s, "stale_after_s", stale);
     config::require_positive(s, "status_period_s", status);
     s.finish();
@@ -120,7 +154,9 @@ ServerConfig parse(const YAML::Node& root_node, const std::filesystem::path& fol
     s.read("scenario", e.scenario_path);
     e.session.lease_stale_after_s = stale;
     e.session.status_period_s = status;
+    e.session.takeover_timeout_s = takeover_timeout;
     read_tokens(Section(s.get("tokens"), s.child("tokens")), e.session);
+    read_open_roles(s, e.session);
     if (const auto fence = s.get("geofence")) {
       Section g(fence, s.child("geofence"));
       Eigen::Vector3d lo, hi;
@@ -173,16 +209,31 @@ ServerConfigResult default_server_config(const std::string& scenario_path) {
   ServerConfig c;
   SessionEntry e;
   e.session.name = "paper";
-  for (const char* role : {"operator", "admin", "spectator"})
-    if (const auto env = env_token("paper", role); !env.empty())
-      e.session.tokens[std::string(role) == "operator" ? session::Role::kOperator
-                       : std::string(role) == "admin"  ? session::Role::kAdmin
-                                                       : session::Role::kSpectator] = env;
+  for (const auto& [key, role] : kRoles)
+    if (const auto env = env_token("paper", key); !env.empty()) e.session.tokens[role] = env;
   e.scenario_path = scenario_path;
   e.scenario = std::move(*loaded.scenario);
   c.sessions.push_back(std::move(e));
   r.config = std::move(c);
   return r;
+}
+
+std::vector<std::string> describe_access(const ServerConfig& config) {
+  std::vector<std::string> lines;
+  for (const auto& entry : config.sessions) {
+    const session::RoleAccess access{entry.session.tokens, entry.session.open_roles};
+    const auto open = session::open_roles(access);
+    std::string line = "session '" + entry.session.name + "': ";
+    if (open.empty()) {
+      line += "every role asks its token";
+    } else {
+      line += "open to anyone as ";
+      for (std::size_t i = 0; i < open.size(); ++i) line += (i ? ", " : "") + std::string(session::to_string(open[i]));
+      line += session::any_token(access) ? " (listed open); the other roles ask their token" : " (no token set)";
+    }
+    lines.push_back(line);
+  }
+  return lines;
 }
 
 }  // namespace flockxr::server

@@ -29,15 +29,22 @@ struct ServerConfig {
 
 /// Reads a server configuration; the error names the key and the line. Scenario paths are
 /// relative to the configuration file. Tokens may also come from the environment:
-/// FLOCKXR_<SESSION>_<ROLE>_TOKEN (upper case) overrides the file. A DDS drone's id names its
-/// topics, so it must be unique across sessions.
+/// FLOCKXR_<SESSION>_<ROLE>_TOKEN (upper case) overrides the file. When any role of a session
+/// has a token, the roles without one are refused unless the session lists them under
+/// `open:`. A DDS drone's id names its topics, so it must be unique across sessions.
 struct ServerConfigResult {
   std::optional<ServerConfig> config;
   std::string error;
 };
 ServerConfigResult load_server_config(const std::string& path);
 
-/// The default when no file is given: one session "paper" on 127.0.0.1:8080, open to all.
+/// The default when no file is given: one session "paper" on 127.0.0.1:8080, open to all
+/// unless FLOCKXR_PAPER_<ROLE>_TOKEN gives a role a token (then the roles without one are
+/// closed: without a file no role can be listed open).
 ServerConfigResult default_server_config(const std::string& scenario_path);
+
+/// One line per session saying which roles anyone may join without a token, for the start
+/// banner (e.g. "session 'paper': open to anyone as spectator, operator, admin (no token set)").
+std::vector<std::string> describe_access(const ServerConfig& config);
 
 }  // namespace flockxr::server

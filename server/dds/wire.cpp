@@ -9,6 +9,13 @@ Eigen::Vector3d vec(const geometry_msgs_msg_dds__Vector3_& v) { return {v.x, v.y
 geometry_msgs_msg_dds__Vector3_ vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 char* c_str(std::string& s) { return s.data(); }
 
+/// The usable length of an idlc sequence: a sample whose buffer is null holds nothing, whatever
+/// its _length says (a hand-made or corrupted sample must not be read through a null pointer).
+template <class Sequence>
+std::uint32_t length(const Sequence& s) {
+  return s._buffer != nullptr ? s._length : 0;
+}
+
 }  // namespace
 
 double seconds(const builtin_interfaces_msg_dds__Time_& t) { return static_cast<double>(t.sec) + 1e-9 * t.nanosec; }
@@ -34,7 +41,7 @@ drone::OdometryView view(const OdometryMsg& m) {
 
 drone::PointCloudView view(const CloudMsg& m, std::vector<drone::PointFieldView>& fields) {
   fields.clear();
-  for (std::uint32_t i = 0; i < m.fields._length; ++i) {
+  for (std::uint32_t i = 0; i < length(m.fields); ++i) {
     const auto& f = m.fields._buffer[i];
     fields.push_back({f.name ? std::string_view(f.name) : std::string_view(), f.offset, f.datatype, f.count});
   }
@@ -45,20 +52,20 @@ drone::PointCloudView view(const CloudMsg& m, std::vector<drone::PointFieldView>
   v.is_bigendian = m.is_bigendian;
   v.point_step = m.point_step;
   v.row_step = m.row_step;
-  v.data = std::span<const std::uint8_t>(m.data._buffer, m.data._length);
+  v.data = std::span<const std::uint8_t>(m.data._buffer, length(m.data));
   return v;
 }
 
 drone::CommandView view(const CommandMsg& m) {
   drone::CommandView c;
   c.stamp_s = seconds(m.header.stamp);
-  c.points = m.points._length;
+  c.points = length(m.points);
   if (c.points == 0) return c;
   const auto& p = m.points._buffer[0];
-  c.transforms = p.transforms._length;
+  c.transforms = length(p.transforms);
   if (c.transforms > 0) c.position = vec(p.transforms._buffer[0].translation);
-  if (p.velocities._length > 0) c.velocity = vec(p.velocities._buffer[0].linear);
-  if (p.accelerations._length > 0) c.acceleration = vec(p.accelerations._buffer[0].linear);
+  if (length(p.velocities) > 0) c.velocity = vec(p.velocities._buffer[0].linear);
+  if (length(p.accelerations) > 0) c.acceleration = vec(p.accelerations._buffer[0].linear);
   return c;
 }
 

@@ -115,6 +115,15 @@ caf::behavior connection_actor(caf::event_based_actor* self, std::weak_ptr<Conne
                                std::shared_ptr<Shared> shared) {
   auto member = std::make_shared<session::MemberId>(0);
   auto joined = std::make_shared<caf::actor>();
+  auto refused_hellos = std::make_shared<std::size_t>(0);
+  // A wrong token, role or session counts; at the limit the connection is closed with the reason.
+  auto hello_refused = [socket, shared, refused_hellos] {
+    if (++*refused_hellos < shared->config.max_refused_hellos) return;
+    const std::string reason = std::to_string(*refused_hellos) + " hellos refused on this connection";
+    asio::post(shared->ioc, [socket, reason] {
+      if (auto s = socket.lock()) s->close_with(protocol::ErrorCode::kUnauthorized, reason);
+    });
+  };
   auto to_socket = [socket, shared](protocol::Frame frame) {
     asio::post(shared->ioc, [socket, frame = std::move(frame)] {
       if (auto s = socket.lock()) s->send(frame);
@@ -132,8 +141,10 @@ caf::behavior connection_actor(caf::event_based_actor* self, std::weak_ptr<Conne
               if constexpr (std::is_same_v<T, protocol::Hello>) {
                 if (*member != 0) return refuse(protocol::ErrorCode::kInvalidValue, "already joined");
                 const auto found = shared->sessions.find(m.session);
-                if (found == shared->sessions.end())
-                  return refuse(protocol::ErrorCode::kUnauthorized, "no session named '" + m.session + "'");
+                if (found == shared->sessions.end()) {
+                  refuse(protocol::ErrorCode::kUnauthorized, "no session named '" + m.session + "'");
+                  return hello_refused();
+                }
                 const caf::actor target = found->second;
                 // await, not then: later frames of this client wait until the join is answered,
                 // so a take_control sent right after the hello is never refused as "not joined".
@@ -142,6 +153,7 @@ caf::behavior connection_actor(caf::event_based_actor* self, std::weak_ptr<Conne
                         [=](session::MemberId id) {
                           *member = id;
                           if (id != 0) *joined = target;
+                          else hello_refused();
                         },
                         [=](caf::error&) { refuse(protocol::ErrorCode::kInternal, "the session did not answer"); });
               } else if constexpr (std::is_same_v<T, protocol::Ping>) {

@@ -22,6 +22,7 @@ struct NetConfig {
   double rate_limit_per_s = 200.0;                ///< client frames per second (token bucket) ...
   double rate_burst = 400.0;                      ///< ... and the burst it allows
   std::size_t abuse_limit = 100;                  ///< refusals before the connection is closed
+  std::size_t max_refused_hellos = 5;             ///< refused hellos (token, role, session) before the close
   TlsConfig tls;                                  ///< https and wss instead of http and ws
   std::filesystem::path web_root;                 ///< the built web client (webxr/dist); empty: a status page
 };

@@ -12,6 +12,12 @@ namespace {
 
 ProtocolError refuse(ErrorCode code, std::string reason) { return {code, std::move(reason)}; }
 
+/// The schema's name of a union type, or "unknown type N" beyond the schema's last one.
+std::string message_name(fb::Message type) {
+  if (type > fb::Message::MAX) return "unknown type " + std::to_string(static_cast<unsigned>(type));
+  return fb::EnumNameMessage(type);
+}
+
 /// A Vec3 that is present, finite and within the limit, or the reason it is not.
 bool read_vec3(const fb::Vec3* v, const char* field, double limit, Eigen::Vector3d& out, ProtocolError& error) {
   if (v == nullptr) {
@@ -48,6 +54,10 @@ bool read_string(const flatbuffers::String* s, const char* field, std::size_t li
 DecodedFrame decode_message(const fb::Envelope& envelope, const DecodeLimits& limits) {
   ProtocolError error;
   const double lim = limits.max_abs_coordinate_m;
+  // The Verifier accepts a union whose type is set and whose table is absent: every
+  // message_as_X() below may only be read once the table is known to be there.
+  if (envelope.message_type() != fb::Message::NONE && envelope.message() == nullptr)
+    return {refuse(ErrorCode::kBadFrame, "the envelope holds no table for its " + message_name(envelope.message_type()) + " message")};
   switch (envelope.message_type()) {
     case fb::Message::Hello: {
       const auto* m = envelope.message_as_Hello();
@@ -112,7 +122,9 @@ DecodedFrame decode_message(const fb::Envelope& envelope, const DecodeLimits& li
     case fb::Message::NONE:
       return {refuse(ErrorCode::kBadFrame, "the envelope holds no message")};
     default:
-      return {refuse(ErrorCode::kUnknownType, std::string("message type ") + fb::EnumNameMessage(envelope.message_type()) +
+      if (envelope.message_type() > fb::Message::MAX)
+        return {refuse(ErrorCode::kUnknownType, "message " + message_name(envelope.message_type()) + " is not in the schema")};
+      return {refuse(ErrorCode::kUnknownType, "message type " + message_name(envelope.message_type()) +
                                                   " is sent by the server, not accepted from clients")};
   }
 }

@@ -32,6 +32,7 @@ enum class ErrorCode : std::uint16_t {
   kSlowClient = 10,
   kServerShutdown = 11,
   kInternal = 12,
+  kTakeoverTimedOut = 13,
 };
 
 /// The lease operations of take_control.

@@ -34,6 +34,7 @@ struct Stack {
     actors::SessionConfig session;
     session.name = "paper";
     session.tokens[session::Role::kOperator] = "op";
+    session.open_roles = {session::Role::kSpectator};
     actors = server::spawn_embedded_session(system, *loaded.scenario, session);
     net.port = 0;
     web = std::make_unique<server::WsServer>(system, std::map<std::string, caf::actor>{{"paper", actors.session}}, net);

@@ -201,3 +201,75 @@ TEST_CASE("a members frame lists every member with what they show") {
   CHECK(members->Get(1)->head_position() == nullptr);
   CHECK(members->Get(1)->role() == fb::Role::Spectator);
 }
+
+namespace {
+
+std::vector<std::uint8_t> from_hex(const std::string& hex) {
+  std::vector<std::uint8_t> out;
+  for (std::size_t i = 0; i + 1 < hex.size(); i += 2) out.push_back(static_cast<std::uint8_t>(std::stoi(hex.substr(i, 2), nullptr, 16)));
+  return out;
+}
+
+/// An envelope whose union type is `type` and whose message table is absent.
+std::vector<std::uint8_t> envelope_without_table(fb::Message type) {
+  flatbuffers::FlatBufferBuilder b;
+  fb::EnvelopeBuilder e(b);
+  e.add_message_type(type);
+  fb::FinishEnvelopeBuffer(b, e.Finish());
+  return {b.GetBufferPointer(), b.GetBufferPointer() + b.GetSize()};
+}
+
+}  // namespace
+
+TEST_CASE("the 24-byte hello without its table (issue 11) is refused, not dereferenced") {
+  const auto frame = from_hex("100000004658523108000800000007000800000000000001");
+  REQUIRE(frame.size() == 24);
+  // The Verifier lets it through: the decoder must check the table itself.
+  flatbuffers::Verifier verifier(frame.data(), frame.size());
+  REQUIRE(fb::VerifyEnvelopeBuffer(verifier));
+  REQUIRE(fb::GetEnvelope(frame.data())->message_type() == fb::Message::Hello);
+  const auto r = decode_client_frame(frame);
+  REQUIRE_FALSE(r.ok());
+  CHECK(r.error().code == ErrorCode::kBadFrame);
+  CHECK(r.error().reason == "the envelope holds no table for its Hello message");
+}
+
+TEST_CASE("every union member with its table absent decodes to an error with a reason") {
+  for (auto type = static_cast<int>(fb::Message::MIN) + 1; type <= static_cast<int>(fb::Message::MAX); ++type) {
+    const auto message = static_cast<fb::Message>(type);
+    CAPTURE(fb::EnumNameMessage(message));
+    const auto r = decode_client_frame(envelope_without_table(message));
+    REQUIRE_FALSE(r.ok());
+    CHECK(r.error().code == ErrorCode::kBadFrame);
+    CHECK(r.error().reason.find(fb::EnumNameMessage(message)) != std::string::npos);
+  }
+  const auto beyond = decode_client_frame(envelope_without_table(static_cast<fb::Message>(200)));
+  REQUIRE_FALSE(beyond.ok());
+  CHECK(beyond.error().reason == "the envelope holds no table for its unknown type 200 message");
+}
+
+TEST_CASE("client tables whose nested structs are absent are refused or read as absent") {
+  flatbuffers::FlatBufferBuilder u;
+  fb::FinishEnvelopeBuffer(u, fb::CreateEnvelope(u, kProtocolVersion, fb::Message::UserTarget, fb::CreateUserTarget(u, 1).Union()));
+  auto r = decode_client_frame({u.GetBufferPointer(), u.GetSize()});
+  REQUIRE_FALSE(r.ok());
+  CHECK(r.error().reason == "user_target.position is missing");
+
+  flatbuffers::FlatBufferBuilder g;
+  fb::FinishEnvelopeBuffer(g, fb::CreateEnvelope(g, kProtocolVersion, fb::Message::FinalGoal, fb::CreateFinalGoal(g, 1).Union()));
+  r = decode_client_frame({g.GetBufferPointer(), g.GetSize()});
+  REQUIRE_FALSE(r.ok());
+  CHECK(r.error().reason == "final_goal.position is missing");
+
+  flatbuffers::FlatBufferBuilder h;
+  fb::FinishEnvelopeBuffer(h, fb::CreateEnvelope(h, kProtocolVersion, fb::Message::Hello, fb::CreateHello(h).Union()));
+  r = decode_client_frame({h.GetBufferPointer(), h.GetSize()});
+  REQUIRE(r.ok());  // no strings: empty session, token and name, refused later by the session
+  CHECK(std::get<Hello>(r.message()).session.empty());
+
+  flatbuffers::FlatBufferBuilder p;
+  fb::FinishEnvelopeBuffer(p, fb::CreateEnvelope(p, kProtocolVersion, fb::Message::MemberPose, fb::CreateMemberPose(p).Union()));
+  r = decode_client_frame({p.GetBufferPointer(), p.GetSize()});
+  REQUIRE(r.ok());
+  CHECK_FALSE(std::get<MemberPose>(r.message()).head.has_value());
+}

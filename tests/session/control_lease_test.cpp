@@ -21,7 +21,7 @@ TEST_CASE("a lease without keep-alives goes stale and the next member can take i
   ControlLease lease(2.0);
   const auto a = lease.acquire(1, Role::kOperator, 0.0);
   CHECK(lease.check_command(1, a.epoch, 2.5).error == LeaseError::kNotHolder);  // stale
-  CHECK(lease.expire(2.5));
+  CHECK(lease.expire(2.5).holder_expired);
   CHECK_FALSE(lease.held());
   const auto b = lease.acquire(2, Role::kOperator, 2.6);
   REQUIRE(b.ok());
@@ -76,9 +76,79 @@ TEST_CASE("the holder's disconnect frees the lease and drops its requests") {
   ControlLease lease;
   lease.acquire(1, Role::kOperator, 0.0);
   lease.request_takeover(2, Role::kOperator, 0.1);
-  CHECK_FALSE(lease.disconnect(2));  // the requester left: nothing freed
+  CHECK_FALSE(lease.disconnect(2, 0.15));  // the requester left: nothing freed
   CHECK_FALSE(lease.status().takeover_requester.has_value());
-  CHECK(lease.disconnect(1));
+  CHECK(lease.disconnect(1, 0.15));
   CHECK_FALSE(lease.held());
   CHECK(lease.acquire(3, Role::kOperator, 0.2).ok());
+}
+
+TEST_CASE("the lease is stale at exactly the stale setting, and the next deadline says when") {
+  ControlLease lease(2.0);
+  CHECK_FALSE(lease.next_deadline_s().has_value());
+  const auto a = lease.acquire(1, Role::kOperator, 10.0);
+  REQUIRE(lease.next_deadline_s().has_value());
+  CHECK(*lease.next_deadline_s() == doctest::Approx(12.0));
+  CHECK(lease.check_command(1, a.epoch, 11.99).ok());
+  CHECK_FALSE(lease.expire(11.99).changed());
+  CHECK(lease.check_command(1, a.epoch, 12.0).error == LeaseError::kNotHolder);
+  CHECK(lease.expire(12.0).holder_expired);
+  CHECK_FALSE(lease.held());
+  CHECK_FALSE(lease.next_deadline_s().has_value());
+}
+
+TEST_CASE("a takeover request the holder never answers lapses after the timeout") {
+  ControlLease lease(2.0, 10.0);
+  const auto a = lease.acquire(1, Role::kOperator, 0.0);
+  REQUIRE(lease.request_takeover(2, Role::kOperator, 1.0).ok());
+  // The holder keeps the lease alive but never answers.
+  for (double t = 1.5; t < 11.0; t += 1.0) {
+    REQUIRE(lease.keep_alive(1, a.epoch, t).ok());
+    CHECK_FALSE(lease.expire(t).changed());
+  }
+  CHECK(*lease.next_deadline_s() == doctest::Approx(11.0));
+  const auto lapsed = lease.expire(11.0);
+  CHECK(lapsed.request_timed_out == MemberId{2});
+  CHECK_FALSE(lapsed.holder_expired);
+  CHECK_FALSE(lease.status().takeover_requester.has_value());
+  CHECK(lease.status().holder == MemberId{1});
+  CHECK(lease.grant_takeover(1, a.epoch, 2, 11.1).error == LeaseError::kNoRequest);  // too late to grant
+}
+
+TEST_CASE("a lease that goes stale while a request is pending goes to the requester") {
+  ControlLease lease(2.0, 10.0);
+  const auto a = lease.acquire(1, Role::kOperator, 0.0);
+  REQUIRE(lease.request_takeover(2, Role::kOperator, 0.5).ok());
+  CHECK(*lease.next_deadline_s() == doctest::Approx(2.0));  // the holder's staleness comes first
+  const auto e = lease.expire(2.0);
+  CHECK(e.holder_expired);
+  CHECK_FALSE(e.request_timed_out.has_value());
+  CHECK(lease.status().holder == MemberId{2});
+  CHECK_FALSE(lease.status().takeover_requester.has_value());
+  CHECK(lease.status().epoch > a.epoch);
+  CHECK(lease.check_command(2, lease.status().epoch, 2.1).ok());  // the new holder's keep-alive clock starts now
+  CHECK(*lease.next_deadline_s() == doctest::Approx(4.0));
+}
+
+TEST_CASE("a lease released or dropped while a request is pending goes to the requester") {
+  ControlLease lease(2.0, 10.0);
+  const auto a = lease.acquire(1, Role::kOperator, 0.0);
+  REQUIRE(lease.request_takeover(2, Role::kOperator, 0.5).ok());
+  const auto released = lease.release(1, a.epoch, 1.0);
+  REQUIRE(released.ok());
+  CHECK(lease.status().holder == MemberId{2});
+  CHECK(released.epoch > a.epoch);
+
+  REQUIRE(lease.request_takeover(3, Role::kAdmin, 1.5).ok());
+  CHECK(lease.disconnect(2, 1.6));
+  CHECK(lease.status().holder == MemberId{3});
+}
+
+TEST_CASE("a lapsed request is not handed the lease when the holder leaves later") {
+  ControlLease lease(100.0, 10.0);
+  lease.acquire(1, Role::kOperator, 0.0);
+  REQUIRE(lease.request_takeover(2, Role::kOperator, 0.0).ok());
+  CHECK(lease.disconnect(1, 10.5));  // the request lapsed at 10 s and nobody called expire
+  CHECK_FALSE(lease.held());
+  CHECK_FALSE(lease.status().takeover_requester.has_value());
 }

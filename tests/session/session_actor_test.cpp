@@ -3,6 +3,7 @@
 #include "session/session_actor.hpp"
 
 #include "protocol/codec.hpp"
+#include "session/core/display_name.hpp"
 
 #include <caf/test/unit_test_impl.hpp>
 #define FAIL(msg) CAF_FAIL(msg)
@@ -11,6 +12,7 @@
 #include "flockxr_generated.h"
 #include "support/frames.hpp"
 
+#include <map>
 #include <memory>
 #include <vector>
 
@@ -42,11 +44,27 @@ struct fixture : test_coordinator_fixture<> {
   caf::actor team = sys.spawn(recorder, team_inbox);
   caf::actor session;
 
+  /// Delivers every message and fires the timers due now; never moves the clock (the tests
+  /// do, with advance_time), unlike the fixture's run(), which fires every timer at once.
+  void run() {
+    for (;;) {
+      sched.run();
+      if (advance_time(caf::timespan{0}) == 0 && !sched.has_job()) return;
+    }
+  }
+
+  /// Moves the clock by `d` and delivers what falls due.
+  void wait(caf::timespan d) {
+    advance_time(d);
+    run();
+  }
+
   fixture() {
     SessionConfig config;
     config.name = "lab";
     config.tokens[session::Role::kOperator] = "op-secret";
     config.tokens[session::Role::kAdmin] = "admin-secret";
+    config.open_roles = {session::Role::kSpectator};
     config.status_period_s = 0.0;  // ticks are sent by the test
     config.geofence = std::make_pair(Eigen::Vector3d(-5, -5, 0), Eigen::Vector3d(10, 5, 3));
     session = sys.spawn(session_actor, config, team, caf::actor{});
@@ -157,15 +175,87 @@ CAF_TEST(the holder leaving frees control and the team holds) {
   CAF_CHECK(!watcher.inbox->of(fb::Message::ControlStatus).back()->message_as_ControlStatus()->has_holder());
 }
 
-CAF_TEST(a lease without keep-alives expires at the next tick) {
+CAF_TEST(a lease without keep-alives expires within 0.1 s of the stale setting without a tick) {
   const auto a = join(session::Role::kOperator, "op-secret", "ada");
   control(a, protocol::ControlAction::kAcquire);
-  advance_time(std::chrono::seconds(3));
-  self->send(session, tick_atom::value);
-  run();
+  wait(std::chrono::milliseconds(1950));  // stale after 2.0 s; no tick runs in this fixture
+  CAF_CHECK(a.inbox->of(fb::Message::ControlStatus).back()->message_as_ControlStatus()->has_holder());
+  wait(std::chrono::milliseconds(100));
   CAF_CHECK(!a.inbox->of(fb::Message::ControlStatus).back()->message_as_ControlStatus()->has_holder());
   CAF_REQUIRE(!team_inbox->markers.empty());
   CAF_CHECK(!team_inbox->markers.back().has_value());
+}
+
+CAF_TEST(keep-alives move the expiry and the lease is freed 2 s after the last one) {
+  const auto a = join(session::Role::kOperator, "op-secret", "ada");
+  control(a, protocol::ControlAction::kAcquire);
+  const auto epoch = epoch_seen(a);
+  for (int i = 0; i < 5; ++i) {
+    wait(std::chrono::milliseconds(1500));
+    control(a, protocol::ControlAction::kKeepAlive, epoch);
+  }
+  CAF_CHECK_EQUAL(epoch_seen(a), epoch);  // 7.5 s held
+  wait(std::chrono::milliseconds(1950));
+  CAF_CHECK(a.inbox->of(fb::Message::ControlStatus).back()->message_as_ControlStatus()->has_holder());
+  wait(std::chrono::milliseconds(100));
+  CAF_CHECK(!a.inbox->of(fb::Message::ControlStatus).back()->message_as_ControlStatus()->has_holder());
+}
+
+CAF_TEST(a takeover request the holder never answers times out and the requester is told) {
+  const auto a = join(session::Role::kOperator, "op-secret", "ada");
+  const auto b = join(session::Role::kOperator, "op-secret", "bob");
+  control(a, protocol::ControlAction::kAcquire);
+  const auto epoch = epoch_seen(a);
+  control(b, protocol::ControlAction::kRequestTakeover);
+  CAF_CHECK(a.inbox->of(fb::Message::ControlStatus).back()->message_as_ControlStatus()->has_request());
+  for (int i = 0; i < 9; ++i) {  // the holder stays alive, 9.9 s, and never answers
+    wait(std::chrono::milliseconds(1100));
+    control(a, protocol::ControlAction::kKeepAlive, epoch);
+  }
+  CAF_CHECK(b.inbox->of(fb::Message::Error).empty());
+  wait(std::chrono::milliseconds(150));
+  const auto errors = b.inbox->of(fb::Message::Error);
+  CAF_REQUIRE_EQUAL(errors.size(), 1u);
+  CAF_CHECK_EQUAL(errors[0]->message_as_Error()->code(), fb::ErrorCode::TakeoverTimedOut);
+  CAF_CHECK_EQUAL(errors[0]->message_as_Error()->reason()->str(), "the holder did not answer the takeover request within 10 s");
+  const auto* status = a.inbox->of(fb::Message::ControlStatus).back()->message_as_ControlStatus();
+  CAF_CHECK(!status->has_request());
+  CAF_CHECK_EQUAL(status->holder(), a.id);
+  control(a, protocol::ControlAction::kGrantTakeover, epoch, b.id);  // too late
+  CAF_CHECK_EQUAL(a.inbox->of(fb::Message::Error).back()->message_as_Error()->code(), fb::ErrorCode::NotHolder);
+}
+
+CAF_TEST(a lease that goes stale while a takeover is pending goes to the requester and the team holds) {
+  const auto a = join(session::Role::kOperator, "op-secret", "ada");
+  const auto b = join(session::Role::kOperator, "op-secret", "bob");
+  control(a, protocol::ControlAction::kAcquire);
+  self->send(session, target_atom::value, a.id, protocol::UserTarget{epoch_seen(a), Eigen::Vector3d(1, 2, 1), Eigen::Vector3d::Zero()});
+  control(b, protocol::ControlAction::kRequestTakeover);
+  wait(std::chrono::milliseconds(2050));  // a's keep-alives stopped
+  const auto* status = b.inbox->of(fb::Message::ControlStatus).back()->message_as_ControlStatus();
+  CAF_CHECK_EQUAL(status->holder(), b.id);
+  CAF_CHECK_EQUAL(status->holder_name()->str(), "bob");
+  CAF_CHECK(!status->has_request());
+  CAF_REQUIRE(!team_inbox->markers.empty());
+  CAF_CHECK(!team_inbox->markers.back().has_value());  // a's marker no longer pulls the team
+  self->send(session, target_atom::value, b.id, protocol::UserTarget{status->epoch(), Eigen::Vector3d(2, 2, 1), Eigen::Vector3d::Zero()});
+  run();
+  CAF_CHECK(team_inbox->markers.back().has_value());
+  CAF_CHECK(b.inbox->of(fb::Message::Error).empty());
+}
+
+CAF_TEST(a lease released or left while a takeover is pending goes to the requester) {
+  const auto a = join(session::Role::kOperator, "op-secret", "ada");
+  const auto b = join(session::Role::kOperator, "op-secret", "bob");
+  const auto boss = join(session::Role::kAdmin, "admin-secret", "boss");
+  control(a, protocol::ControlAction::kAcquire);
+  control(b, protocol::ControlAction::kRequestTakeover);
+  control(a, protocol::ControlAction::kRelease, epoch_seen(a));
+  CAF_CHECK_EQUAL(b.inbox->of(fb::Message::ControlStatus).back()->message_as_ControlStatus()->holder(), b.id);
+  control(boss, protocol::ControlAction::kRequestTakeover);
+  self->send(session, leave_atom::value, b.id);
+  run();
+  CAF_CHECK_EQUAL(boss.inbox->of(fb::Message::ControlStatus).back()->message_as_ControlStatus()->holder(), boss.id);
 }
 
 CAF_TEST(a final goal from the holder reaches the team and every member) {
@@ -200,7 +290,7 @@ CAF_TEST(members see each other and their markers but a pose never moves the tea
   pose.head = protocol::HeadPose{Eigen::Vector3d(0, -2, 1.6), Eigen::Vector4d(0, 0, 0, 1)};
   pose.marker = Eigen::Vector3d(1.5, 0.5, 1.0);
   self->send(session, pose_atom::value, a.id, pose);
-  run();
+  wait(std::chrono::milliseconds(100));  // members_period_s
   const auto lists = b.inbox->of(fb::Message::Members);
   CAF_REQUIRE(!lists.empty());
   const auto* members = lists.back()->message_as_Members()->members();
@@ -222,7 +312,7 @@ CAF_TEST(a member who leaves drops out of the member list) {
   const auto a = join(session::Role::kOperator, "op-secret", "ada");
   const auto b = join(session::Role::kOperator, "op-secret", "bob");
   self->send(session, leave_atom::value, b.id);
-  run();
+  wait(std::chrono::milliseconds(100));  // members_period_s
   const auto lists = a.inbox->of(fb::Message::Members);
   CAF_REQUIRE(!lists.empty());
   CAF_CHECK_EQUAL(lists.back()->message_as_Members()->members()->size(), 1u);
@@ -279,6 +369,52 @@ CAF_TEST(a new member gets the map snapshot before any delta and no delta the sn
   CAF_CHECK_EQUAL(map_frames[0], fb::Message::OccupancySnapshot);
   CAF_CHECK_EQUAL(map_frames[1], fb::Message::OccupancyDelta);
   CAF_CHECK_EQUAL(inbox->of(fb::Message::OccupancyDelta)[0]->message_as_OccupancyDelta()->from_version(), 5u);
+}
+
+CAF_TEST(a session with tokens refuses a role without one unless it is listed open) {
+  SessionConfig config;
+  config.name = "lab";
+  config.status_period_s = 0.0;
+  config.tokens[session::Role::kOperator] = "op-secret";  // the admin token forgotten
+  session = sys.spawn(session_actor, config, team, caf::actor{});
+  run();
+  const auto admin = join(session::Role::kAdmin, "");
+  CAF_CHECK_EQUAL(admin.id, 0u);
+  const auto errors = admin.inbox->of(fb::Message::Error);
+  CAF_REQUIRE_EQUAL(errors.size(), 1u);
+  CAF_CHECK_EQUAL(errors[0]->message_as_Error()->code(), fb::ErrorCode::Unauthorized);
+  CAF_CHECK_EQUAL(errors[0]->message_as_Error()->reason()->str(),
+                  "the admin role is closed: this session asks tokens and does not list the role as open");
+  CAF_CHECK_EQUAL(join(session::Role::kSpectator, "").id, 0u);
+  CAF_CHECK_EQUAL(join(session::Role::kAdmin, "op-secret").id, 0u);
+  CAF_CHECK_NOT_EQUAL(join(session::Role::kOperator, "op-secret").id, 0u);
+
+  config.open_roles = {session::Role::kSpectator};
+  session = sys.spawn(session_actor, config, team, caf::actor{});
+  run();
+  CAF_CHECK_NOT_EQUAL(join(session::Role::kSpectator, "").id, 0u);
+  CAF_CHECK_EQUAL(join(session::Role::kAdmin, "").id, 0u);
+}
+
+CAF_TEST(display names are cleaned and unique in the session; the member id stays the identity) {
+  const auto first = join(session::Role::kOperator, "op-secret", "alice");
+  const auto second = join(session::Role::kOperator, "op-secret", "alice");
+  const auto third = join(session::Role::kSpectator, "", "Ali\x1b" "ce\n");
+  const auto blank = join(session::Role::kSpectator, "", "\x01\x02");
+  const auto longest = join(session::Role::kSpectator, "", std::string(200, 'z'));
+  control(second, protocol::ControlAction::kAcquire);
+  CAF_CHECK_EQUAL(first.inbox->of(fb::Message::ControlStatus).back()->message_as_ControlStatus()->holder_name()->str(),
+                  "alice (2)");
+  wait(std::chrono::milliseconds(100));  // members_period_s
+  const auto lists = first.inbox->of(fb::Message::Members);
+  CAF_REQUIRE(!lists.empty());
+  std::map<session::MemberId, std::string> names;
+  for (const auto* m : *lists.back()->message_as_Members()->members()) names[m->member_id()] = m->name()->str();
+  CAF_CHECK_EQUAL(names[first.id], "alice");
+  CAF_CHECK_EQUAL(names[second.id], "alice (2)");
+  CAF_CHECK_EQUAL(names[third.id], "Alice (3)");  // the escape stripped, then a duplicate
+  CAF_CHECK_EQUAL(names[blank.id], "member " + std::to_string(blank.id));
+  CAF_CHECK_EQUAL(names[longest.id], std::string(session::kMaxNameChars, 'z'));
 }
 
 CAF_TEST_FIXTURE_SCOPE_END()

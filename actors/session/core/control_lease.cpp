@@ -32,16 +32,31 @@ void ControlLease::hand_to(MemberId member, double now_s) {
   held_since_s_ = now_s;
 }
 
-void ControlLease::free() {
+void ControlLease::vacate(double now_s) {
+  if (requester_ && now_s < request_lapses_at_s()) return hand_to(*requester_, now_s);
   holder_.reset();
   requester_.reset();
   ++epoch_;  // commands of the last holder are now stale
 }
 
-bool ControlLease::expire(double now_s) {
-  if (!holder_ || now_s - last_keep_alive_s_ <= stale_after_s_) return false;
-  free();
-  return true;
+LeaseExpiry ControlLease::expire(double now_s) {
+  LeaseExpiry out;
+  if (requester_ && now_s >= request_lapses_at_s()) {
+    out.request_timed_out = requester_;
+    requester_.reset();
+  }
+  if (holder_ && now_s >= stale_at_s()) {
+    out.holder_expired = true;
+    vacate(now_s);
+  }
+  return out;
+}
+
+std::optional<double> ControlLease::next_deadline_s() const {
+  std::optional<double> next;
+  if (holder_) next = stale_at_s();
+  if (requester_ && (!next || request_lapses_at_s() < *next)) next = request_lapses_at_s();
+  return next;
 }
 
 LeaseResult ControlLease::acquire(MemberId member, Role role, double now_s) {
@@ -66,7 +81,7 @@ LeaseResult ControlLease::keep_alive(MemberId member, std::uint64_t epoch, doubl
 LeaseResult ControlLease::release(MemberId member, std::uint64_t epoch, double now_s) {
   const LeaseResult check = check_command(member, epoch, now_s);
   if (!check.ok()) return check;
-  free();
+  vacate(now_s);
   return {LeaseError::kNone, epoch_};
 }
 
@@ -75,13 +90,14 @@ LeaseResult ControlLease::request_takeover(MemberId member, Role role, double no
   if (role == Role::kSpectator) return {LeaseError::kSpectator, epoch_};
   if (!holder_ || *holder_ == member) return acquire(member, role, now_s);
   requester_ = member;
+  requested_at_s_ = now_s;
   return {LeaseError::kNone, epoch_};
 }
 
 LeaseResult ControlLease::grant_takeover(MemberId holder, std::uint64_t epoch, MemberId to, double now_s) {
   const LeaseResult check = check_command(holder, epoch, now_s);
   if (!check.ok()) return check;
-  if (!requester_ || *requester_ != to) return {LeaseError::kNoRequest, epoch_};
+  if (!requester_ || *requester_ != to || now_s >= request_lapses_at_s()) return {LeaseError::kNoRequest, epoch_};
   hand_to(to, now_s);
   return {LeaseError::kNone, epoch_};
 }
@@ -101,16 +117,15 @@ LeaseResult ControlLease::force_take(MemberId admin, Role role, double now_s) {
   return {LeaseError::kNone, epoch_};
 }
 
-bool ControlLease::disconnect(MemberId member) {
+bool ControlLease::disconnect(MemberId member, double now_s) {
   if (requester_ && *requester_ == member) requester_.reset();
   if (!holder_ || *holder_ != member) return false;
-  free();
+  vacate(now_s);
   return true;
 }
 
 LeaseResult ControlLease::check_command(MemberId member, std::uint64_t epoch, double now_s) const {
-  if (!holder_ || *holder_ != member || now_s - last_keep_alive_s_ > stale_after_s_)
-    return {LeaseError::kNotHolder, epoch_};
+  if (!holder_ || *holder_ != member || now_s >= stale_at_s()) return {LeaseError::kNotHolder, epoch_};
   if (epoch != epoch_) return {LeaseError::kStaleEpoch, epoch_};
   return {LeaseError::kNone, epoch_};
 }

@@ -1,0 +1,137 @@
+// Hostile clients over real sockets on 127.0.0.1 (a free port each): the frames and hellos of
+// issue 11 that an unauthenticated client can send, and what the server answers.
+#include "embedded/embedded_session.hpp"
+#include "net/ws_server.hpp"
+#include "protocol/codec.hpp"
+#include "sim/scenario/scenario.hpp"
+#include "ws_client.hpp"
+
+#include "flockxr_generated.h"
+
+#include <doctest/doctest.h>
+
+#include <chrono>
+#include <string>
+#include <variant>
+
+using namespace flockxr;
+namespace fb = flockxr::wire;
+using namespace std::chrono_literals;
+
+namespace {
+
+/// The paper session (operator token "op", spectators open) behind a WebSocket server.
+struct Stack {
+  caf::actor_system_config cfg;
+  caf::actor_system system{cfg};
+  server::EmbeddedSession actors;
+  std::unique_ptr<server::WsServer> web;
+  unsigned short port = 0;
+
+  explicit Stack(server::NetConfig net = {}) {
+    const auto loaded = sim::load_scenario(FLOCKXR_SOURCE_DIR "/deploy/scenarios/paper.yaml");
+    REQUIRE(loaded.scenario.has_value());
+    actors::SessionConfig session;
+    session.name = "paper";
+    session.tokens[session::Role::kOperator] = "op";
+    session.open_roles = {session::Role::kSpectator};
+    actors = server::spawn_embedded_session(system, *loaded.scenario, session);
+    net.port = 0;
+    web = std::make_unique<server::WsServer>(system, std::map<std::string, caf::actor>{{"paper", actors.session}}, net);
+    const auto started = web->start();
+    REQUIRE(std::holds_alternative<unsigned short>(started));
+    port = std::get<unsigned short>(started);
+  }
+  ~Stack() {
+    web->stop("test over");
+    server::stop(actors);
+  }
+};
+
+/// The next frame of `type` within `timeout` (kept in `keep`), or null.
+const fb::Envelope* await(client::WsClient& c, fb::Message type, std::vector<std::uint8_t>& keep,
+                          std::chrono::milliseconds timeout = 3000ms) {
+  const auto end = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < end) {
+    auto f = c.receive(100ms);
+    if (!f) {
+      if (c.closed()) return nullptr;
+      continue;
+    }
+    keep = std::move(*f);
+    const auto* e = fb::GetEnvelope(keep.data());
+    if (e->message_type() == type) return e;
+  }
+  return nullptr;
+}
+
+protocol::Hello hello(session::Role role, const std::string& token) {
+  protocol::Hello h;
+  h.session = "paper";
+  h.role = role;
+  h.token = token;
+  h.name = "test";
+  return h;
+}
+
+std::vector<std::uint8_t> from_hex(const std::string& hex) {
+  std::vector<std::uint8_t> out;
+  for (std::size_t i = 0; i + 1 < hex.size(); i += 2) out.push_back(static_cast<std::uint8_t>(std::stoi(hex.substr(i, 2), nullptr, 16)));
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("the 24-byte hello without its table before any hello gets an error and the server serves on") {
+  Stack stack;
+  client::WsClient attacker;
+  REQUIRE(attacker.connect("127.0.0.1", stack.port) == "");
+  REQUIRE(attacker.send(from_hex("100000004658523108000800000007000800000000000001")) == "");
+  std::vector<std::uint8_t> buf;
+  const auto* e = await(attacker, fb::Message::Error, buf);
+  REQUIRE(e != nullptr);
+  CHECK(e->message_as_Error()->code() == fb::ErrorCode::BadFrame);
+  CHECK(e->message_as_Error()->reason()->str() == "the envelope holds no table for its Hello message");
+  attacker.send(protocol::Ping{7, 0.0});  // the same connection still answers
+  const auto* pong = await(attacker, fb::Message::Pong, buf);
+  REQUIRE(pong != nullptr);
+  CHECK(pong->message_as_Pong()->nonce() == 7);
+
+  client::WsClient next;
+  REQUIRE(next.connect("127.0.0.1", stack.port) == "");
+  REQUIRE(next.send(hello(session::Role::kSpectator, "")) == "");
+  CHECK(await(next, fb::Message::Welcome, buf) != nullptr);
+}
+
+TEST_CASE("wrong-token hellos are counted and the connection is closed with the reason at the limit") {
+  server::NetConfig net;
+  net.max_refused_hellos = 5;
+  Stack stack(net);
+  client::WsClient guesser;
+  REQUIRE(guesser.connect("127.0.0.1", stack.port) == "");
+  std::vector<std::uint8_t> buf;
+  for (int i = 0; i < 4; ++i) {
+    guesser.send(hello(session::Role::kOperator, "guess" + std::to_string(i)));
+    const auto* e = await(guesser, fb::Message::Error, buf);
+    REQUIRE(e != nullptr);
+    CHECK(e->message_as_Error()->reason()->str() == "wrong or missing token for the operator role");
+  }
+  CHECK_FALSE(guesser.closed());
+  guesser.send(hello(session::Role::kAdmin, ""));  // a closed role counts too: the fifth refusal
+  const auto* e = await(guesser, fb::Message::Error, buf);
+  REQUIRE(e != nullptr);
+  CHECK(e->message_as_Error()->code() == fb::ErrorCode::Unauthorized);
+  CHECK(e->message_as_Error()->reason()->str() == "5 hellos refused on this connection");
+  const auto end = std::chrono::steady_clock::now() + 3s;
+  while (!guesser.closed() && std::chrono::steady_clock::now() < end) guesser.receive(100ms);
+  CHECK(guesser.closed());
+
+  client::WsClient honest;  // another connection is not punished
+  REQUIRE(honest.connect("127.0.0.1", stack.port) == "");
+  for (int i = 0; i < 4; ++i) {
+    honest.send(hello(session::Role::kOperator, "typo"));
+    REQUIRE(await(honest, fb::Message::Error, buf) != nullptr);
+  }
+  honest.send(hello(session::Role::kOperator, "op"));
+  CHECK(await(honest, fb::Message::Welcome, buf) != nullptr);
+}

@@ -1,0 +1,89 @@
+// The per-session keys of the server configuration: tokens, open roles, the takeover timeout,
+// and the start banner that says which roles anyone may join.
+#include "config/server_config.hpp"
+#include "session/core/admission.hpp"
+
+#include <doctest/doctest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+using namespace flockxr;
+
+namespace {
+
+/// Loads `text` as a configuration, with PAPER standing for the shipped scenario's path.
+server::ServerConfigResult load(std::string text) {
+  const std::string paper = FLOCKXR_SOURCE_DIR "/deploy/scenarios/paper.yaml";
+  for (auto at = text.find("PAPER"); at != std::string::npos; at = text.find("PAPER")) text.replace(at, 5, paper);
+  const auto path = std::filesystem::temp_directory_path() / "flockxr_session_access_config_test.yaml";
+  std::ofstream(path) << text;
+  auto r = server::load_server_config(path.string());
+  std::filesystem::remove(path);
+  return r;
+}
+
+session::RoleAccess access_of(const server::ServerConfig& c, std::size_t i = 0) {
+  return {c.sessions[i].session.tokens, c.sessions[i].session.open_roles};
+}
+
+}  // namespace
+
+TEST_CASE("an operator token from the environment closes the admin role left empty (issue 11)") {
+  setenv("FLOCKXR_LAB_OPERATOR_TOKEN", "from-env", 1);
+  const auto r = load("sessions: [{name: lab, scenario: PAPER, tokens: {admin: \"\"}}]\n");
+  unsetenv("FLOCKXR_LAB_OPERATOR_TOKEN");
+  REQUIRE_MESSAGE(r.config.has_value(), r.error);
+  const auto access = access_of(*r.config);
+  CHECK(session::join_refusal(access, session::Role::kAdmin, "").has_value());
+  CHECK(session::join_refusal(access, session::Role::kSpectator, "").has_value());
+  CHECK_FALSE(session::join_refusal(access, session::Role::kOperator, "from-env").has_value());
+  CHECK(server::describe_access(*r.config) == std::vector<std::string>{"session 'lab': every role asks its token"});
+}
+
+TEST_CASE("a session lists the roles it leaves open and an unknown role is refused with the key") {
+  auto r = load("sessions: [{name: lab, scenario: PAPER, tokens: {operator: op, admin: root}, open: [spectator]}]\n");
+  REQUIRE_MESSAGE(r.config.has_value(), r.error);
+  CHECK(r.config->sessions[0].session.open_roles == std::set<session::Role>{session::Role::kSpectator});
+  CHECK_FALSE(session::join_refusal(access_of(*r.config), session::Role::kSpectator, "").has_value());
+  CHECK(server::describe_access(*r.config) ==
+        std::vector<std::string>{"session 'lab': open to anyone as spectator (listed open); the other roles ask their token"});
+
+  r = load("sessions: [{name: lab, scenario: PAPER, open: [pilot]}]\n");
+  CHECK(r.error.find("sessions[0].open[0]: 'pilot' is not a role (spectator, operator, admin)") != std::string::npos);
+  r = load("sessions: [{name: lab, scenario: PAPER, open: spectator}]\n");
+  CHECK(r.error.find("sessions[0].open: expected a list of roles") != std::string::npos);
+}
+
+TEST_CASE("without any token every role of the session is open and the banner says so") {
+  const auto r = load("sessions: [{name: a, scenario: PAPER}, {name: b, scenario: PAPER, tokens: {admin: root}}]\n");
+  REQUIRE_MESSAGE(r.config.has_value(), r.error);
+  CHECK(server::describe_access(*r.config) ==
+        std::vector<std::string>{"session 'a': open to anyone as spectator, operator, admin (no token set)",
+                                 "session 'b': every role asks its token"});
+}
+
+TEST_CASE("the takeover timeout comes from the lease section, 10 s by default") {
+  auto r = load("sessions: [{name: a, scenario: PAPER}]\n");
+  REQUIRE_MESSAGE(r.config.has_value(), r.error);
+  CHECK(r.config->sessions[0].session.takeover_timeout_s == 10.0);
+  r = load("lease: {takeover_timeout_s: 4.5}\nsessions: [{name: a, scenario: PAPER}]\n");
+  REQUIRE_MESSAGE(r.config.has_value(), r.error);
+  CHECK(r.config->sessions[0].session.takeover_timeout_s == 4.5);
+  r = load("lease: {takeover_timeout_s: 0}\nsessions: [{name: a, scenario: PAPER}]\n");
+  CHECK(r.error.find("lease.takeover_timeout_s: must be > 0") != std::string::npos);
+}
+
+TEST_CASE("the default configuration closes the roles without a token once one is set") {
+  const std::string paper = FLOCKXR_SOURCE_DIR "/deploy/scenarios/paper.yaml";
+  auto r = server::default_server_config(paper);
+  REQUIRE(r.config.has_value());
+  CHECK(session::open_roles(access_of(*r.config)).size() == 3);
+  setenv("FLOCKXR_PAPER_OPERATOR_TOKEN", "op", 1);
+  r = server::default_server_config(paper);
+  unsetenv("FLOCKXR_PAPER_OPERATOR_TOKEN");
+  REQUIRE(r.config.has_value());
+  CHECK(session::open_roles(access_of(*r.config)).empty());
+  CHECK(session::join_refusal(access_of(*r.config), session::Role::kAdmin, "").has_value());
+}

@@ -29,6 +29,7 @@ endif()
 
 # Where the built web client lands; flockxr-server serves it from there by default.
 set(FLOCKXR_WEB_DIST ${PROJECT_BINARY_DIR}/webxr/dist)
+set(FLOCKXR_WEB_TEST_DIST ${PROJECT_BINARY_DIR}/webxr/dist-test)  # with the test hooks, for the browser tests
 if(FLOCKXR_BUILD_WEB)
   add_subdirectory(webxr)
 endif()

@@ -1,5 +1,6 @@
 # The WebXR client: TypeScript from schema/*.fbs (flatc --ts), type-checked with tsc and
-# bundled by vite into ${FLOCKXR_WEB_DIST}. The npm packages come from scripts/install-deps.sh
+# bundled by vite into ${FLOCKXR_WEB_DIST} (production: no test hooks); with the browser tests,
+# also `vite build --mode test` into ${FLOCKXR_WEB_TEST_DIST} (the hooks they drive). The npm packages come from scripts/install-deps.sh
 # (npm ci against package-lock.json).
 find_program(FLOCKXR_NPX npx REQUIRED)
 find_program(FLOCKXR_NODE node REQUIRED)
@@ -21,3 +22,16 @@ add_custom_command(
   COMMENT "webxr: flatc --ts, tsc, vite build -> ${FLOCKXR_WEB_DIST}"
   VERBATIM)
 add_custom_target(flockxr-webxr ALL DEPENDS ${FLOCKXR_WEB_DIST}/index.html)
+
+# The test build reuses the generated TypeScript of the production build (one flatc run, never
+# two at once in a parallel build).
+if(FLOCKXR_BUILD_BROWSER_TESTS)
+  add_custom_command(
+    OUTPUT ${FLOCKXR_WEB_TEST_DIST}/index.html
+    COMMAND ${FLOCKXR_NPX} --no-install vite build --mode test --logLevel warn --outDir ${FLOCKXR_WEB_TEST_DIST} --emptyOutDir
+    WORKING_DIRECTORY ${web_dir}
+    DEPENDS ${FLOCKXR_WEB_DIST}/index.html
+    COMMENT "webxr: vite build --mode test -> ${FLOCKXR_WEB_TEST_DIST}"
+    VERBATIM)
+  add_custom_target(flockxr-webxr-test ALL DEPENDS ${FLOCKXR_WEB_TEST_DIST}/index.html)
+endif()

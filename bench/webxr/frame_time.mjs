@@ -3,14 +3,14 @@
 // the same layers the server's frames drive, no server). Prints mean, p50, p95 and max over
 // a window of frames after a warm-up, for each load given.
 //
-//   node bench/webxr/frame_time.mjs [build/webxr/dist] [VOXELS,DRONES ...]
-//   e.g. node bench/webxr/frame_time.mjs build/webxr/dist 0,3 50000,10
+//   node bench/webxr/frame_time.mjs [build/webxr/dist-test] [VOXELS,DRONES ...]
+//   e.g. node bench/webxr/frame_time.mjs build/webxr/dist-test 0,3 50000,10
 import { createReadStream, existsSync, statSync } from 'node:fs';
 import { createServer } from 'node:http';
 import { extname, join, resolve } from 'node:path';
 import { launchBrowser } from '../../tests/browser/support.mjs';
 
-const dist = resolve(process.argv[2] ?? 'build/webxr/dist');
+const dist = resolve(process.argv[2] ?? 'build/webxr/dist-test');
 const loads = process.argv.length > 3 ? process.argv.slice(3) : ['0,3', '50000,10'];
 if (!existsSync(join(dist, 'index.html'))) {
   console.error(`frame_time: no built client in ${dist} (run scripts/build.sh)`);

@@ -13,6 +13,8 @@ export const { chromium } = require('playwright-core');
 export const iwerScript = join(webxr, 'node_modules/iwer/build/iwer.min.js');
 
 const serverBinary = process.env.FLOCKXR_SERVER;
+/// The test build of the web client (window.__flockxr), which the server serves instead of its default.
+const webRoot = process.env.FLOCKXR_WEB_ROOT;
 export const artifacts = process.env.FLOCKXR_ARTIFACTS ?? resolve(here, '../../build/test-artifacts');
 mkdirSync(artifacts, { recursive: true });
 
@@ -20,7 +22,8 @@ mkdirSync(artifacts, { recursive: true });
 /// prints its URL and /healthz answers. `stop()` ends it (and is safe to call twice).
 export async function startServer(args = [], { port = 0 } = {}) {
   if (!serverBinary) throw new Error('FLOCKXR_SERVER (the flockxr-server binary) is not set');
-  const child = spawn(serverBinary, ['--address', '127.0.0.1', '--port', String(port), ...args], { stdio: ['ignore', 'pipe', 'pipe'] });
+  const web = webRoot ? ['--web-root', webRoot] : [];
+  const child = spawn(serverBinary, ['--address', '127.0.0.1', '--port', String(port), ...web, ...args], { stdio: ['ignore', 'pipe', 'pipe'] });
   let output = '';
   const url = await new Promise((resolvePromise, reject) => {
     const timer = setTimeout(() => reject(new Error(`flockxr-server printed no URL in 20 s:\n${output}`)), 20000);

@@ -13,7 +13,9 @@ export class Stage {
   readonly ground: THREE.Mesh;
 
   constructor(container: HTMLElement, alignment: Alignment, antialias = true) {
-    this.renderer = new THREE.WebGLRenderer({ antialias, preserveDrawingBuffer: true });
+    // The test build keeps the last frame readable (screenshots, pixel checks); production
+    // lets the browser discard it, which is cheaper.
+    this.renderer = new THREE.WebGLRenderer({ antialias, preserveDrawingBuffer: __FLOCKXR_TEST_BUILD__ });
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
     this.renderer.setSize(container.clientWidth || window.innerWidth, container.clientHeight || window.innerHeight);
     this.renderer.xr.enabled = true;

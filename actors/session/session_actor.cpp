@@ -103,6 +103,14 @@ void lease_changed(caf::event_based_actor* self, SessionState& s, const session:
   arm_lease_timer(self, s);
 }
 
+/// "10 s", "4.5 s": a duration [s] for a person, to 0.1 s.
+std::string seconds_text(double s) {
+  const double tenths = std::round(s * 10.0);
+  const auto whole = static_cast<long long>(tenths / 10.0);
+  const auto tenth = static_cast<long long>(tenths) % 10;
+  return std::to_string(whole) + (tenth != 0 ? "." + std::to_string(tenth) : std::string()) + " s";
+}
+
 /// Applies the lease deadlines reached now; a requester whose request lapsed is told.
 void apply_lease_deadlines(caf::event_based_actor* self, SessionState& s) {
   const auto before = s.lease.status();
@@ -110,8 +118,7 @@ void apply_lease_deadlines(caf::event_based_actor* self, SessionState& s) {
   if (expiry.request_timed_out)
     if (const auto it = s.members.find(*expiry.request_timed_out); it != s.members.end())
       send_error(self, it->second.handle, protocol::ErrorCode::kTakeoverTimedOut,
-                 "the holder did not answer the takeover request within " +
-                     std::to_string(static_cast<int>(std::lround(s.config.takeover_timeout_s))) + " s");
+                 "the holder did not answer the takeover request within " + seconds_text(s.config.takeover_timeout_s));
   lease_changed(self, s, before);
 }
 

@@ -26,6 +26,9 @@ using Clock = std::chrono::steady_clock;
 namespace {
 
 Eigen::Vector3d vec(const fb::Vec3* v) { return v ? Eigen::Vector3d(v->x(), v->y(), v->z()) : Eigen::Vector3d::Zero(); }
+std::string str(const flatbuffers::String* s) { return s ? s->str() : std::string(); }
+template <typename V>
+std::size_t size(const V* v) { return v ? v->size() : 0; }
 
 /// The point of the plan `lead_m` ahead of the point nearest to `p`.
 std::optional<Eigen::Vector3d> plan_point(const std::vector<Eigen::Vector3d>& plan, const Eigen::Vector3d& p, double lead_m) {
@@ -144,7 +147,7 @@ int main(int argc, char** argv) {
   Eigen::Vector3d bar = Eigen::Vector3d::Zero(), marker = Eigen::Vector3d::Zero();
   double last_team_t = -1.0;
   std::string last_control;
-  std::size_t frames = 0, errors = 0, team_states = 0, voxels = 0;
+  std::size_t frames = 0, bad_frames = 0, errors = 0, team_states = 0, voxels = 0;
   const auto start = Clock::now();
   const auto end = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(duration_s));
   auto next_keep_alive = start, next_print = start;
@@ -159,6 +162,13 @@ int main(int argc, char** argv) {
     }
     if (auto bytes = ws->receive(std::chrono::milliseconds(20))) {
       ++frames;
+      // The server is trusted less than the Verifier: a frame that fails it, or a union
+      // member without its table, is counted and skipped.
+      flatbuffers::Verifier verifier(bytes->data(), bytes->size());
+      if (!fb::VerifyEnvelopeBuffer(verifier) || !fb::GetEnvelope(bytes->data())->message()) {
+        ++bad_frames;
+        continue;
+      }
       const auto* e = fb::GetEnvelope(bytes->data());
       switch (e->message_type()) {
         case fb::Message::Welcome:
@@ -170,7 +180,7 @@ int main(int argc, char** argv) {
           const auto* s = e->message_as_ControlStatus();
           holding = s->has_holder() && s->holder() == member;
           if (holding) epoch = s->epoch();
-          const std::string line = "control: " + (s->has_holder() ? "held by " + s->holder_name()->str() : std::string("free")) +
+          const std::string line = "control: " + (s->has_holder() ? "held by " + str(s->holder_name()) : std::string("free")) +
                                    " (epoch " + std::to_string(s->epoch()) + ")" + (s->has_request() ? ", takeover requested" : "");
           if (!quiet && line != last_control) std::cout << line << "\n";  // the 1 Hz repeats are not news
           last_control = line;
@@ -179,16 +189,17 @@ int main(int argc, char** argv) {
         case fb::Message::Error:
           ++errors;
           std::cout << "error " << fb::EnumNameErrorCode(e->message_as_Error()->code()) << ": "
-                    << e->message_as_Error()->reason()->str() << "\n";
+                    << str(e->message_as_Error()->reason()) << "\n";
           break;
-        case fb::Message::OccupancySnapshot: voxels = e->message_as_OccupancySnapshot()->voxels()->size(); break;
+        case fb::Message::OccupancySnapshot: voxels = size(e->message_as_OccupancySnapshot()->voxels()); break;
         case fb::Message::OccupancyDelta:
-          voxels += e->message_as_OccupancyDelta()->added()->size();
-          voxels -= std::min<std::size_t>(voxels, e->message_as_OccupancyDelta()->removed()->size());
+          voxels += size(e->message_as_OccupancyDelta()->added());
+          voxels -= std::min<std::size_t>(voxels, size(e->message_as_OccupancyDelta()->removed()));
           break;
         case fb::Message::PlanPath: {
           plan.clear();
-          for (const auto* p : *e->message_as_PlanPath()->points()) plan.push_back(vec(p));
+          if (const auto* points = e->message_as_PlanPath()->points())
+            for (const auto* p : *points) plan.push_back(vec(p));
           break;
         }
         case fb::Message::TeamState: {
@@ -241,8 +252,8 @@ int main(int argc, char** argv) {
     }
   }
   if (holding) ws->send(protocol::TakeControl{protocol::ControlAction::kRelease, epoch, 0});
-  std::printf("summary: %zu frames, %zu team states, %zu errors, %zu reconnections, map %zu voxels, %s\n", frames,
-              team_states, errors, rejoins, voxels,
+  std::printf("summary: %zu frames (%zu failed verification), %zu team states, %zu errors, %zu reconnections, map %zu voxels, %s\n",
+              frames, bad_frames, team_states, errors, rejoins, voxels,
               reached ? "reached the goal" : (ws->closed() ? "the server closed the connection" : "time is up"));
   if (run) {
     if (const auto e = run->write_csv(metrics_path); !e.empty()) {

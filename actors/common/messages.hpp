@@ -30,6 +30,7 @@ using goal_atom = caf::atom_constant<caf::atom("goal")>;        ///< (goal, memb
 using frame_atom = caf::atom_constant<caf::atom("frame")>;      ///< (frame, Frame): bytes for browsers
 using snapshot_atom = caf::atom_constant<caf::atom("snapshot")>;  ///< (snapshot) -> Frame: the map for a new member
 using pose_atom = caf::atom_constant<caf::atom("pose")>;        ///< (pose, member id, MemberPose)
+using drone_action_atom = caf::atom_constant<caf::atom("droneact")>;  ///< (drone_action, member id, DroneAction)
 using members_atom = caf::atom_constant<caf::atom("members")>;  ///< (members): the session relays poses
 
 // Team, drones, map, planner.
@@ -61,6 +62,7 @@ CAF_ALLOW_UNSAFE_MESSAGE_TYPE(flockxr::protocol::TakeControl)
 CAF_ALLOW_UNSAFE_MESSAGE_TYPE(flockxr::protocol::UserTarget)
 CAF_ALLOW_UNSAFE_MESSAGE_TYPE(flockxr::protocol::FinalGoal)
 CAF_ALLOW_UNSAFE_MESSAGE_TYPE(flockxr::protocol::MemberPose)
+CAF_ALLOW_UNSAFE_MESSAGE_TYPE(flockxr::protocol::DroneAction)
 CAF_ALLOW_UNSAFE_MESSAGE_TYPE(flockxr::protocol::Frame)
 CAF_ALLOW_UNSAFE_MESSAGE_TYPE(std::optional<flockxr::team::Marker>)
 CAF_ALLOW_UNSAFE_MESSAGE_TYPE(Eigen::Vector3d)

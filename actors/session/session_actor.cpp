@@ -205,6 +205,15 @@ caf::behavior session_actor(caf::event_based_actor* self, SessionConfig config, 
         state->goal = protocol::encode_final_goal(m);
         broadcast(self, *state, state->goal);
       },
+      [=](drone_action_atom, session::MemberId id, const protocol::DroneAction& m) {
+        const auto member = state->members.find(id);
+        if (member == state->members.end()) return;
+        if (member->second.role != session::Role::kAdmin)
+          return send_error(self, member->second.handle, protocol::ErrorCode::kUnauthorized,
+                            "only an admin may arm a drone or switch its mode");
+        const std::string why = state->config.drone_action ? state->config.drone_action(m) : "this session has no drone autopilot link";
+        if (!why.empty()) send_error(self, member->second.handle, protocol::ErrorCode::kInvalidValue, why);
+      },
       [=](pose_atom, session::MemberId id, const protocol::MemberPose& pose) {
         const auto member = state->members.find(id);
         if (member == state->members.end()) return;

@@ -3,6 +3,7 @@
 #include "common/messages.hpp"
 #include "session/core/control_lease.hpp"
 
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -23,6 +24,9 @@ struct SessionConfig {
   std::optional<Eigen::Vector3d> goal;
   /// Members frames (who is here, their head poses and markers) at most this often [s].
   double members_period_s = 0.1;
+  /// Carries out an admin's drone_action (arm, offboard, ... on a px4 drone's autopilot);
+  /// returns "" or why it cannot. None: every drone_action is refused.
+  std::function<std::string(const protocol::DroneAction&)> drone_action;
 };
 
 /// The session actor: members with roles, the control lease, and the gate between the
@@ -30,7 +34,9 @@ struct SessionConfig {
 /// its reason; every change of control reaches every member as a ControlStatus frame.
 /// `team` receives (marker, optional<Marker>) and (final, goal): no marker means hold.
 /// `map` (may be invalid) gives each new member a snapshot of the map; the session forwards
-/// every (frame, Frame) it receives (team state, plans, map deltas) to all members.
+/// every (frame, Frame) it receives (team state, plans, map deltas, drone reports) to all
+/// members. A drone_action is carried out for admins only (config.drone_action); operators
+/// and spectators are refused with Unauthorized.
 caf::behavior session_actor(caf::event_based_actor* self, SessionConfig config, caf::actor team,
                             caf::actor map);
 

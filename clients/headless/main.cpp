@@ -66,6 +66,9 @@ int main(int argc, char** argv) {
   app.add_option("--record-drones", drones_path,
                  "CSV file with every drone of every TeamState: arrival wall clock, age of its newest drone sample, lost");
   app.add_option("--duration", duration_s, "Seconds to stay (the script also ends at the scenario's goal)")->capture_default_str();
+  std::vector<std::string> drone_actions;
+  app.add_option("--drone-action", drone_actions,
+                 "After joining, ask a drone's autopilot for DRONE:ACTION (arm, disarm, offboard, hold; admins only), in order");
   app.add_flag("--quiet", quiet, "Print only the summary");
   app.add_flag("--tls", tls, "wss:// (the server's certificate is not verified)");
   CLI11_PARSE(app, argc, argv);
@@ -143,7 +146,26 @@ int main(int argc, char** argv) {
           member = e->message_as_Welcome()->member_id();
           std::cout << "joined session '" << session_name << "' as " << role << " (member " << member << ")\n";
           if (take_control) ws.send(protocol::TakeControl{protocol::ControlAction::kAcquire, 0, 0});
+          for (const auto& a : drone_actions) {
+            const auto colon = a.find(':');
+            const std::string what = colon == std::string::npos ? "" : a.substr(colon + 1);
+            const protocol::DroneActionKind kind = what == "arm"        ? protocol::DroneActionKind::kArm
+                                                   : what == "disarm"   ? protocol::DroneActionKind::kDisarm
+                                                   : what == "offboard" ? protocol::DroneActionKind::kOffboard
+                                                                        : protocol::DroneActionKind::kHold;
+            if (what != "arm" && what != "disarm" && what != "offboard" && what != "hold") {
+              std::cerr << "flockxr-client: --drone-action " << a << ": expected DRONE:arm|disarm|offboard|hold\n";
+              return 2;
+            }
+            ws.send(protocol::DroneAction{a.substr(0, colon), kind});
+          }
           break;
+        case fb::Message::DroneReport: {
+          const auto* r = e->message_as_DroneReport();
+          std::cout << "drone report: " << (r->drone_id() ? r->drone_id()->str() : std::string()) << ": "
+                    << (r->text() ? r->text()->str() : std::string()) << "\n";
+          break;
+        }
         case fb::Message::ControlStatus: {
           const auto* s = e->message_as_ControlStatus();
           holding = s->has_holder() && s->holder() == member;

@@ -109,6 +109,16 @@ DecodedFrame decode_message(const fb::Envelope& envelope, const DecodeLimits& li
       }
       return {ClientMessage{out}};
     }
+    case fb::Message::DroneAction: {
+      const auto* m = envelope.message_as_DroneAction();
+      DroneAction out;
+      const auto action = static_cast<std::int8_t>(m->action());
+      if (action < 0 || action > 3) return {refuse(ErrorCode::kInvalidValue, "drone_action.action is not a known action")};
+      out.action = static_cast<DroneActionKind>(action);
+      if (!read_string(m->drone_id(), "drone_action.drone_id", limits.max_string_bytes, out.drone_id, error)) return {error};
+      if (out.drone_id.empty()) return {refuse(ErrorCode::kInvalidValue, "drone_action.drone_id is missing")};
+      return {ClientMessage{out}};
+    }
     case fb::Message::NONE:
       return {refuse(ErrorCode::kBadFrame, "the envelope holds no message")};
     default:
@@ -239,6 +249,13 @@ Frame encode_error(const ProtocolError& e) {
   return finish(b, fb::Message::Error, fb::CreateError(b, static_cast<fb::ErrorCode>(e.code), reason));
 }
 
+Frame encode_drone_report(const DroneReport& m) {
+  flatbuffers::FlatBufferBuilder b(128);
+  const auto id = b.CreateString(m.drone_id);
+  const auto text = b.CreateString(m.text);
+  return finish(b, fb::Message::DroneReport, fb::CreateDroneReport(b, id, m.time_s, text));
+}
+
 Frame encode_pong(const Pong& m) {
   flatbuffers::FlatBufferBuilder b(64);
   return finish(b, fb::Message::Pong, fb::CreatePong(b, m.nonce, m.client_time_s, m.server_time_s));
@@ -302,6 +319,9 @@ Frame encode_client(const ClientMessage& message) {
           return finish(b, fb::Message::MemberPose,
                         fb::CreateMemberPose(b, PoseStructs::ptr(pose.head_position), PoseStructs::ptr(pose.head_orientation),
                                              PoseStructs::ptr(pose.marker)));
+        } else if constexpr (std::is_same_v<T, DroneAction>) {
+          const auto id = b.CreateString(m.drone_id);
+          return finish(b, fb::Message::DroneAction, fb::CreateDroneAction(b, id, static_cast<fb::DroneActionKind>(m.action)));
         } else {
           return finish(b, fb::Message::Ping, fb::CreatePing(b, m.nonce, m.client_time_s));
         }

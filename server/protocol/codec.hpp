@@ -36,6 +36,7 @@ Frame encode_final_goal(const FinalGoal& message);
 Frame encode_error(const ProtocolError& error);
 Frame encode_pong(const Pong& message);
 Frame encode_members(const std::vector<MemberInfo>& members);
+Frame encode_drone_report(const DroneReport& report);
 
 // Client -> server encoders, for the headless client and the tests.
 Frame encode_client(const ClientMessage& message);

@@ -92,7 +92,16 @@ struct MemberPose {
   std::optional<Eigen::Vector3d> marker;
 };
 
-using ClientMessage = std::variant<Hello, TakeControl, UserTarget, FinalGoal, Ping, MemberPose>;
+/// What an admin may ask of a drone's autopilot (schema/flockxr.fbs DroneActionKind).
+enum class DroneActionKind : std::uint8_t { kArm = 0, kDisarm = 1, kOffboard = 2, kHold = 3 };
+
+/// drone_action: arm, disarm, offboard or hold for one drone; admins only.
+struct DroneAction {
+  std::string drone_id;
+  DroneActionKind action = DroneActionKind::kHold;
+};
+
+using ClientMessage = std::variant<Hello, TakeControl, UserTarget, FinalGoal, Ping, MemberPose, DroneAction>;
 
 /// Why a frame was refused: the code and a reason a person can read.
 struct ProtocolError {
@@ -156,6 +165,13 @@ struct MemberInfo {
   std::string name;
   session::Role role = session::Role::kSpectator;
   MemberPose pose;
+};
+
+/// drone_report: what a drone's autopilot answered or reported.
+struct DroneReport {
+  std::string drone_id;
+  double time_s = 0.0;  ///< the session's clock [s]
+  std::string text;
 };
 
 struct Pong {

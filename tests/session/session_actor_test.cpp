@@ -281,4 +281,38 @@ CAF_TEST(a new member gets the map snapshot before any delta and no delta the sn
   CAF_CHECK_EQUAL(inbox->of(fb::Message::OccupancyDelta)[0]->message_as_OccupancyDelta()->from_version(), 5u);
 }
 
+CAF_TEST(only an admin may ask a drone autopilot for an action and operators and spectators are refused) {
+  auto asked = std::make_shared<std::vector<protocol::DroneAction>>();
+  SessionConfig config;
+  config.name = "lab";
+  config.tokens[session::Role::kOperator] = "op-secret";
+  config.tokens[session::Role::kAdmin] = "admin-secret";
+  config.status_period_s = 0.0;
+  config.drone_action = [asked](const protocol::DroneAction& a) {
+    asked->push_back(a);
+    return a.drone_id == "drone0" ? std::string() : "no drone '" + a.drone_id + "'";
+  };
+  session = sys.spawn(session_actor, config, team, caf::actor{});
+  run();
+  const auto op = join(session::Role::kOperator, "op-secret");
+  const auto spectator = join(session::Role::kSpectator, "");
+  const auto admin = join(session::Role::kAdmin, "admin-secret");
+  for (const auto* m : {&op, &spectator}) {
+    self->send(session, drone_action_atom::value, m->id, protocol::DroneAction{"drone0", protocol::DroneActionKind::kArm});
+    run();
+    const auto errors = m->inbox->of(fb::Message::Error);
+    CAF_REQUIRE_EQUAL(errors.size(), 1u);
+    CAF_CHECK_EQUAL(errors[0]->message_as_Error()->code(), fb::ErrorCode::Unauthorized);
+  }
+  CAF_CHECK(asked->empty());
+  self->send(session, drone_action_atom::value, admin.id, protocol::DroneAction{"drone0", protocol::DroneActionKind::kOffboard});
+  self->send(session, drone_action_atom::value, admin.id, protocol::DroneAction{"drone9", protocol::DroneActionKind::kArm});
+  run();
+  CAF_REQUIRE_EQUAL(asked->size(), 2u);
+  CAF_CHECK((*asked)[0].action == protocol::DroneActionKind::kOffboard);
+  const auto errors = admin.inbox->of(fb::Message::Error);
+  CAF_REQUIRE_EQUAL(errors.size(), 1u);  // the unknown drone, with the link's reason
+  CAF_CHECK_EQUAL(errors[0]->message_as_Error()->reason()->str(), "no drone 'drone9'");
+}
+
 CAF_TEST_FIXTURE_SCOPE_END()

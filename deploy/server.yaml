@@ -29,6 +29,9 @@ dds:                      # the drone link, for scenario drones with `link: dds`
   max_cloud_points: 200000  # larger clouds are refused and counted
   max_pose_gap_s: 0.25    # a cloud takes the odometry pose nearest its stamp, at most this far
   max_speed_mps: 100      # odometry or commands faster than this are refused as corrupt
+  multicast_discovery: false  # true: SPDP multicast added to CYCLONEDDS_URI's configuration, so that stock
+                          # ROS 2 drones find the server unaided (trusted networks only; docs/DEPLOY.md)
+  peers: []               # unicast discovery: the drones' host names or addresses, added to CYCLONEDDS_URI's
 
 sessions:                 # one entry per session; each has its own team, map, planner and members
   - name: paper           # clients name it in their hello

@@ -5,6 +5,7 @@
 #include "drone/remote_drone_actor.hpp"
 #include "embedded/embedded_session.hpp"
 #include "net/ws_server.hpp"
+#include "protocol/codec.hpp"
 #include "sim/scenario/scenario.hpp"
 
 #include <CLI/CLI.hpp>
@@ -14,6 +15,8 @@
 #include <chrono>
 #include <csignal>
 #include <iostream>
+#include <map>
+#include <set>
 #include <thread>
 #include <variant>
 
@@ -72,7 +75,7 @@ int main(int argc, char** argv) {
   for (const auto& entry : config.sessions)
     for (const auto& d : entry.scenario.drones)
       if (d.link == sim::DroneLink::kDds && !link && link_error.empty()) {
-        auto opened = dds::DdsLink::open({config.dds_domain, config.dds_limits});
+        auto opened = dds::DdsLink::open({config.dds_domain, {config.dds_multicast_discovery, config.dds_peers}, config.dds_limits});
         if (auto* why = std::get_if<std::string>(&opened)) link_error = *why;
         else link = std::move(std::get<std::unique_ptr<dds::DdsLink>>(opened));
       }
@@ -83,7 +86,7 @@ int main(int argc, char** argv) {
   const server::RemoteDroneSpawner remote = [&](std::size_t index, const sim::DroneSpawn& spawn, caf::actor team,
                                                 caf::actor map) {
     caf::actor actor;
-    link_error = link->add_drone(spawn.id, [&](dds::CommandSink sink) {
+    link_error = link->add_drone(spawn, [&](dds::CommandSink sink) {
       actor = system.spawn(actors::remote_drone_actor, actors::RemoteDroneConfig{index, spawn.id, std::move(sink)}, team, map);
       return actor;
     });
@@ -92,10 +95,32 @@ int main(int argc, char** argv) {
 
   std::vector<server::EmbeddedSession> sessions;
   std::map<std::string, caf::actor> by_name;
+  std::map<std::string, caf::actor> session_of_drone;  // the px4 drones' sessions, for their reports
   for (const auto& entry : config.sessions) {
-    sessions.push_back(server::spawn_embedded_session(system, entry.scenario, entry.session, remote));
+    auto session_config = entry.session;
+    std::set<std::string> linked;
+    for (const auto& d : entry.scenario.drones)
+      if (d.link == sim::DroneLink::kDds) linked.insert(d.id);
+    // An admin's drone_action reaches the drone's autopilot; never anything else.
+    if (link)
+      session_config.drone_action = [&link, linked](const protocol::DroneAction& a) -> std::string {
+        if (!linked.count(a.drone_id)) return "no drone '" + a.drone_id + "' over DDS in this session";
+        constexpr dds::Px4Action kActions[] = {dds::Px4Action::kArm, dds::Px4Action::kDisarm, dds::Px4Action::kOffboard,
+                                               dds::Px4Action::kHold};
+        return link->px4_action(a.drone_id, kActions[static_cast<std::size_t>(a.action)]);
+      };
+    sessions.push_back(server::spawn_embedded_session(system, entry.scenario, session_config, remote));
     by_name[entry.session.name] = sessions.back().session;
+    for (const auto& id : linked) session_of_drone[id] = sessions.back().session;
   }
+  const auto started_at = std::chrono::steady_clock::now();
+  if (link)
+    link->on_px4_report([session_of_drone, started_at](const std::string& drone, const std::string& text) {
+      const auto it = session_of_drone.find(drone);
+      if (it == session_of_drone.end()) return;
+      const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_at).count();
+      caf::anon_send(it->second, actors::frame_atom::value, protocol::encode_drone_report({drone, t, text}));
+    });
   auto stop_all = [&] {
     if (link) {
       link->stop();  // no sample reaches an actor after this
@@ -127,7 +152,12 @@ int main(int argc, char** argv) {
   if (link)
     std::cout << "flockxr-server: DDS drone link on domain "
               << (config.dds_domain >= 0 ? std::to_string(config.dds_domain) : std::string("of CYCLONEDDS_URI"))
-              << ", topics rt/<drone>/{odom,cloud,cmd}\n";
+              << (config.dds_multicast_discovery ? ", multicast discovery" : "") << "\n";
+  for (const auto& entry : config.sessions)
+    for (const auto& d : entry.scenario.drones)
+      if (d.link == sim::DroneLink::kDds)
+        std::cout << "flockxr-server: drone '" << d.id << "' (" << sim::to_string(d.dds.profile) << "): " << d.dds.odom_topic
+                  << ", " << d.dds.cloud_topic << " -> " << d.dds.cmd_topic << "\n";
   std::cout << "flockxr-server: open " << scheme << "://" << config.net.address << ":" << bound << "/  (WebSocket "
             << ws_scheme << "://" << config.net.address << ":" << bound << "/ws, health /healthz)" << std::endl;
 

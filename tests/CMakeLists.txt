@@ -75,19 +75,39 @@ target_link_libraries(flockxr_core_actor_tests PRIVATE flockxr::actors flockxr_w
 add_test(NAME "actors: map deltas and the team loop on the test coordinator" COMMAND flockxr_core_actor_tests)
 
 # The drone link's core: sample validation, the inbox (pose pairing, silence), the failsafe.
-add_executable(flockxr_drone_link_tests drone/link_core_test.cpp)
+add_executable(flockxr_drone_link_tests drone/link_core_test.cpp drone/frames_test.cpp)
 target_link_libraries(flockxr_drone_link_tests PRIVATE flockxr::drone flockxr_doctest_main flockxr::options)
 doctest_discover_tests(flockxr_drone_link_tests TEST_PREFIX "drone link: ")
+# The scenario's drone entries (ROS 2 names, link profiles, frames) and the simulated PX4.
+add_executable(flockxr_drone_profile_tests drone/drone_entry_test.cpp drone/px4_vehicle_test.cpp
+               ${PROJECT_SOURCE_DIR}/clients/dronesim/px4_vehicle.cpp)
+target_include_directories(flockxr_drone_profile_tests PRIVATE ${PROJECT_SOURCE_DIR}/clients/dronesim)
+target_link_libraries(flockxr_drone_profile_tests PRIVATE flockxr::scenario flockxr::sim flockxr_doctest_main flockxr::options)
+doctest_discover_tests(flockxr_drone_profile_tests TEST_PREFIX "drone profile: ")
 
 # The DDS drone link between processes, loopback only (Cyclone bound to 127.0.0.1 without
 # multicast); each test has its own domain id so that parallel tests never meet.
 add_executable(flockxr_dds_bad_samples dds/bad_samples.cpp)
 target_link_libraries(flockxr_dds_bad_samples PRIVATE flockxr::dds flockxr::options)
+add_executable(flockxr_dds_command_probe dds/command_probe.cpp)
+target_link_libraries(flockxr_dds_command_probe PRIVATE flockxr::dds flockxr::options)
 set(FLOCKXR_DDS_TEST_ENV "CYCLONEDDS_URI=file://${CMAKE_CURRENT_SOURCE_DIR}/dds/cyclonedds-loopback.xml")
+add_executable(flockxr_dds_discovery_tests dds/discovery_test.cpp)
+target_link_libraries(flockxr_dds_discovery_tests PRIVATE flockxr::dds flockxr_doctest_main flockxr::options)
+doctest_discover_tests(flockxr_dds_discovery_tests TEST_PREFIX "dds discovery: " PROPERTIES ENVIRONMENT "${FLOCKXR_DDS_TEST_ENV}")
 set(FLOCKXR_SCENARIOS ${PROJECT_SOURCE_DIR}/deploy/scenarios)
 add_test(NAME "dds: flockxr-server and flockxr-dronesim fly the team to the goal"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds/fleet_goal_test.sh $<TARGET_FILE:flockxr-server>
-                 $<TARGET_FILE:flockxr-dronesim> $<TARGET_FILE:flockxr-client> ${FLOCKXR_SCENARIOS} 41)
+                 $<TARGET_FILE:flockxr-dronesim> $<TARGET_FILE:flockxr-client> ${FLOCKXR_SCENARIOS} 41
+                 $<TARGET_FILE:flockxr_dds_command_probe>)
+add_test(NAME "dds: a mavros-profile team (MAVROS' names, clouds in an optical frame) flies to the goal"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds/fleet_goal_test.sh $<TARGET_FILE:flockxr-server>
+                 $<TARGET_FILE:flockxr-dronesim> $<TARGET_FILE:flockxr-client> ${FLOCKXR_SCENARIOS} 61
+                 $<TARGET_FILE:flockxr_dds_command_probe> mavros)
+add_test(NAME "dds: a px4-profile team (px4_msgs in NED) flies to the goal and leaves offboard when the heartbeat stops"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds/fleet_goal_test.sh $<TARGET_FILE:flockxr-server>
+                 $<TARGET_FILE:flockxr-dronesim> $<TARGET_FILE:flockxr-client> ${FLOCKXR_SCENARIOS} 62
+                 $<TARGET_FILE:flockxr_dds_command_probe> px4)
 add_test(NAME "dds: a killed dronesim's drone is lost within 1 s, the mixed team goes on, a restart rejoins it"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds/kill_rejoin_test.sh $<TARGET_FILE:flockxr-server>
                  $<TARGET_FILE:flockxr-dronesim> $<TARGET_FILE:flockxr-client> ${FLOCKXR_SCENARIOS} 42)
@@ -96,6 +116,8 @@ add_test(NAME "dds: malformed samples on the domain are refused and counted, the
                  $<TARGET_FILE:flockxr_dds_bad_samples> $<TARGET_FILE:flockxr-client> ${FLOCKXR_SCENARIOS} 43)
 set_tests_properties(
   "dds: flockxr-server and flockxr-dronesim fly the team to the goal"
+  "dds: a mavros-profile team (MAVROS' names, clouds in an optical frame) flies to the goal"
+  "dds: a px4-profile team (px4_msgs in NED) flies to the goal and leaves offboard when the heartbeat stops"
   "dds: a killed dronesim's drone is lost within 1 s, the mixed team goes on, a restart rejoins it"
   "dds: malformed samples on the domain are refused and counted, the server goes on"
   PROPERTIES ENVIRONMENT "${FLOCKXR_DDS_TEST_ENV}" TIMEOUT 180)

@@ -17,7 +17,8 @@ struct RemoteDroneConfig {
 
 /// The actor of a remote drone: the link hands it (odom, DroneState, stamp), (cloud, Cloud,
 /// Isometry3d) and (lost); it forwards them to the team as (odom, index, ...) / (lost, index)
-/// and to the map, and writes the team's (command, DroneCommand) to the drone.
+/// and to the map, and writes the team's (command, DroneCommand) to the drone with the
+/// heading of drone::HeadingRule (the team law's yaw, else toward the commanded motion).
 caf::behavior remote_drone_actor(caf::event_based_actor* self, RemoteDroneConfig config, caf::actor team, caf::actor map);
 
 }  // namespace flockxr::actors

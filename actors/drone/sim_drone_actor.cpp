@@ -13,7 +13,7 @@ namespace {
 struct DroneActorState {
   explicit DroneActorState(SimDroneConfig c)
       : config(std::move(c)), drone(config.start), sensor(config.sensor), rng(config.seed) {
-    command = {drone.p, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+    command = {drone.p, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), std::nullopt};
   }
   SimDroneConfig config;
   sim::DroneState drone;

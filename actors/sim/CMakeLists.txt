@@ -7,6 +7,6 @@ flockxr_add_core(sim
 # Scenario files (YAML, yaml-cpp): world, team, goal, operator script and every parameter.
 find_package(yaml-cpp REQUIRED)
 flockxr_add_core(scenario
-  SOURCES scenario/scenario.cpp
+  SOURCES scenario/scenario.cpp scenario/drone_entry.cpp scenario/ros_names.cpp
   DEPENDS flockxr::sim flockxr::map flockxr::planner flockxr::team)
 target_link_libraries(flockxr_scenario PRIVATE yaml-cpp)

@@ -152,7 +152,7 @@ caf::behavior team_actor(caf::event_based_actor* self, TeamActorConfig config, c
     const auto step = s.loop.step(agents, s.marker, &s.voxels, step_dt);
     for (std::size_t k = 0; k < live.size(); ++k) {
       const auto& c = step.commands[k];
-      self->send(s.slots[live[k]].handle, command_atom::value, sim::DroneCommand{c.p, c.v, c.a});
+      self->send(s.slots[live[k]].handle, command_atom::value, sim::DroneCommand{c.p, c.v, c.a, std::nullopt});
     }
 
     // Half a step of slack: steps paced by odometry come a little early or late, and a state

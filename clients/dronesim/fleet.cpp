@@ -1,5 +1,8 @@
 #include "fleet.hpp"
 
+#include "dds/profile.hpp"
+#include "dds/px4_wire.hpp"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -13,6 +16,24 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 constexpr std::uint32_t kBatch = 16;
+/// Waitset attachments per drone: commands, and for px4 the heartbeat and VehicleCommand.
+constexpr dds_attach_t kPerDrone = 3;
+constexpr double kPx4StatusPeriodS = 0.2;  // PX4 v1.14's uXRCE-DDS rate limit for vehicle_status
+
+/// Takes every available sample of `reader` (loaned), calling f(sample) on the valid ones.
+template <typename F>
+void take_all(dds_entity_t reader, F&& f) {
+  void* samples[kBatch] = {};
+  dds_sample_info_t infos[kBatch];
+  for (;;) {
+    const dds_return_t n = dds_take(reader, samples, infos, kBatch, kBatch);
+    if (n <= 0) return;
+    for (dds_return_t k = 0; k < n; ++k)
+      if (infos[k].valid_data) f(samples[k]);
+    dds_return_loan(reader, samples, n);
+    if (n < static_cast<dds_return_t>(kBatch)) return;
+  }
+}
 
 double steady_s() { return std::chrono::duration<double>(Clock::now().time_since_epoch()).count(); }
 
@@ -28,27 +49,59 @@ std::variant<std::unique_ptr<Fleet>, std::string> Fleet::open(FleetConfig config
   auto p = dds::make_participant(config.domain);
   if (auto* why = std::get_if<std::string>(&p)) return *why;
   std::unique_ptr<Fleet> fleet(new Fleet(std::move(config), std::move(std::get<dds::Entity>(p))));
-  const dds_entity_t pp = fleet->participant_.get();
-  for (const std::size_t i : fleet->config_.drones) {
-    const auto& spawn = fleet->config_.scenario.drones.at(i);
-    sim::DroneState start;
-    start.p = spawn.position;
-    start.yaw_rad = spawn.yaw_rad;
-    auto d = std::unique_ptr<Drone>(new Drone{spawn.id, start, sim::DepthSensor(fleet->config_.scenario.sensor),
-                                              std::mt19937(static_cast<unsigned>(i + 1)),
-                                              drone::CommandFailsafe(fleet->config_.failsafe_timeout_s), 0, 0, 0,
-                                              dds::OdometryOut("map", spawn.id + "/base_link"),
-                                              dds::CloudOut(spawn.id + "/base_link"), {}, {}, true});
-    d->odom = dds::make_writer(pp, dds::odometry_type(), dds::topic_name(spawn.id, "odom"), dds::Profile::kSensorData);
-    d->cloud = dds::make_writer(pp, dds::cloud_type(), dds::topic_name(spawn.id, "cloud"), dds::Profile::kSensorData);
-    d->cmd = dds::make_reader(pp, dds::command_type(), dds::topic_name(spawn.id, "cmd"), dds::Profile::kDefault);
-    for (dds_entity_t e : {d->odom, d->cloud, d->cmd})
-      if (e < 0) return "drone '" + spawn.id + "': cannot create its DDS reader or writer: " + dds_strretcode(e);
-    dds_waitset_attach(fleet->waitset_.get(), dds_create_readcondition(d->cmd, DDS_ANY_STATE),
-                       static_cast<dds_attach_t>(fleet->drones_.size()));
-    fleet->drones_.push_back(std::move(d));
-  }
+  for (const std::size_t i : fleet->config_.drones)
+    if (auto why = fleet->add(fleet->config_.scenario.drones.at(i), i); !why.empty()) return why;
   return fleet;
+}
+
+std::string Fleet::add(const sim::DroneSpawn& spawn, std::size_t index) {
+  const dds_entity_t pp = participant_.get();
+  const auto& link = spawn.dds;
+  sim::DroneState start;
+  start.p = spawn.position;
+  start.yaw_rad = spawn.yaw_rad;
+  // Clouds go out in the entry's first cloud frame (a camera's optical frame), else the body.
+  const std::string cloud_frame = link.cloud_frames.empty() ? link.body_frame : link.cloud_frames.front().frame_id;
+  auto d = std::unique_ptr<Drone>(new Drone{spawn.id, link, start, sim::DepthSensor(config_.scenario.sensor),
+                                            std::mt19937(static_cast<unsigned>(index + 1)),
+                                            drone::CommandFailsafe(config_.failsafe_timeout_s),
+                                            Px4Vehicle(config_.failsafe_timeout_s, config_.px4_preflight_done), 0, 0, 0,
+                                            0, 0, 0, 0, dds::OdometryOut(link.odom_frame, link.body_frame),
+                                            dds::CloudOut(cloud_frame), Eigen::Isometry3f::Identity(), {}, {}, true,
+                                            false, 0.0, 0.0});
+  if (!link.cloud_frames.empty()) d->body_to_cloud = link.cloud_frames.front().to_body.cast<float>().inverse();
+  const bool px4 = link.profile == sim::LinkProfile::kPx4;
+  std::vector<dds_entity_t> made;
+  if (px4) {
+    d->odom = dds::make_writer(pp, dds::px4::odometry_type(), dds::dds_topic(link.odom_topic), dds::Profile::kPx4Out);
+    d->cmd = dds::make_reader(pp, dds::px4::setpoint_type(), dds::dds_topic(link.cmd_topic), dds::Profile::kSensorData);
+    d->px4_heartbeat = dds::make_reader(pp, dds::px4::offboard_mode_type(), dds::dds_topic(link.px4_topic("in/offboard_control_mode")),
+                                        dds::Profile::kSensorData);
+    d->px4_command = dds::make_reader(pp, dds::px4::vehicle_command_type(), dds::dds_topic(link.px4_topic("in/vehicle_command")),
+                                      dds::Profile::kSensorData);
+    d->px4_ack = dds::make_writer(pp, dds::px4::command_ack_type(), dds::dds_topic(link.px4_topic("out/vehicle_command_ack")),
+                                  dds::Profile::kPx4Out);
+    d->px4_status = dds::make_writer(pp, dds::px4::status_type(), dds::dds_topic(link.px4_topic("out/vehicle_status")),
+                                     dds::Profile::kPx4Out);
+    made = {d->odom, d->cmd, d->px4_heartbeat, d->px4_command, d->px4_ack, d->px4_status};
+  } else {
+    // MAVROS publishes odometry with the sensor-data QoS and reads set-points reliable.
+    d->odom = dds::make_writer(pp, dds::odometry_type(), dds::dds_topic(link.odom_topic), dds::Profile::kSensorData);
+    d->cmd = dds::make_reader(pp, dds::command_type(), dds::dds_topic(link.cmd_topic), dds::Profile::kDefault);
+    made = {d->odom, d->cmd};
+  }
+  d->cloud = dds::make_writer(pp, dds::cloud_type(), dds::dds_topic(link.cloud_topic), dds::Profile::kSensorData);
+  made.push_back(d->cloud);
+  for (dds_entity_t e : made)
+    if (e < 0) return "drone '" + spawn.id + "': cannot create its DDS reader or writer: " + dds_strretcode(e);
+  const auto base = kPerDrone * static_cast<dds_attach_t>(drones_.size());
+  dds_waitset_attach(waitset_.get(), dds_create_readcondition(d->cmd, DDS_ANY_STATE), base);
+  if (px4) {
+    dds_waitset_attach(waitset_.get(), dds_create_readcondition(d->px4_heartbeat, DDS_ANY_STATE), base + 1);
+    dds_waitset_attach(waitset_.get(), dds_create_readcondition(d->px4_command, DDS_ANY_STATE), base + 2);
+  }
+  drones_.push_back(std::move(d));
+  return "";
 }
 
 Fleet::Fleet(FleetConfig config, dds::Entity participant)
@@ -57,41 +110,92 @@ Fleet::Fleet(FleetConfig config, dds::Entity participant)
 Fleet::~Fleet() = default;
 
 void Fleet::take_commands(Drone& d, double now_s) {
-  void* samples[kBatch] = {};
-  dds_sample_info_t infos[kBatch];
-  for (;;) {
-    const dds_return_t n = dds_take(d.cmd, samples, infos, kBatch, kBatch);
-    if (n <= 0) return;
-    const double wall = dds::wall_now_s();
-    for (dds_return_t k = 0; k < n; ++k) {
-      if (!infos[k].valid_data) continue;
-      const auto view = dds::view(*static_cast<const dds::CommandMsg*>(samples[k]));
-      const auto c = drone::decode_command(view, config_.limits);
-      if (!c.command) {
-        ++d.counters.refused[static_cast<std::size_t>(c.refusal)];
-        continue;
-      }
-      ++d.counters.commands;
-      d.failsafe.on_command(*c.command, now_s);
-      d.latency_ms.push_back(1e3 * std::max(0.0, wall - view.stamp_s));
+  const bool px4 = d.link.profile == sim::LinkProfile::kPx4;
+  const double wall = dds::wall_now_s();
+  take_all(d.cmd, [&](const void* sample) {
+    drone::CommandResult c;
+    double stamp_s = wall;
+    if (px4) {
+      const auto& m = *static_cast<const dds::px4::SetpointMsg*>(sample);
+      c = drone::px4::from_setpoint(dds::px4::view(m), config_.limits);
+      stamp_s = 1e-6 * static_cast<double>(m.timestamp);
+    } else {
+      const auto view = dds::view(*static_cast<const dds::CommandMsg*>(sample));
+      c = drone::decode_command(view, config_.limits);
+      stamp_s = view.stamp_s;
     }
-    dds_return_loan(d.cmd, samples, n);
-    if (n < static_cast<dds_return_t>(kBatch)) return;
-  }
+    if (!c.command) {
+      ++d.counters.refused[static_cast<std::size_t>(c.refusal)];
+      return;
+    }
+    ++d.counters.commands;
+    if (px4) d.px4.on_setpoint(*c.command);
+    else d.failsafe.on_command(*c.command, now_s);
+    d.latency_ms.push_back(1e3 * std::max(0.0, wall - stamp_s));
+  });
+}
+
+void Fleet::take_px4_inputs(Drone& d, double now_s) {
+  take_all(d.px4_heartbeat, [&](const void*) { d.px4.on_heartbeat(now_s); });
+  take_all(d.px4_command, [&](const void* sample) {
+    const auto& m = *static_cast<const dds::px4::VehicleCommandMsg*>(sample);
+    if (m.target_system != d.link.px4_system_id) return;  // for another vehicle
+    const auto answer = d.px4.on_command(m.command, m.param1, m.param2, now_s);
+    if (config_.verbose) std::printf("dronesim: '%s' PX4 command %u: %s\n", d.id.c_str(), m.command, answer.why.c_str());
+    dds::px4::CommandAckMsg ack{};
+    ack.timestamp = dds::px4::micros(dds::wall_now_s());
+    ack.command = m.command;
+    ack.result = answer.result;
+    ack.target_system = m.source_system;
+    ack.target_component = m.source_component;
+    dds_write(d.px4_ack, &ack);
+    publish_px4_status(d);
+  });
+}
+
+void Fleet::publish_px4_status(Drone& d) {
+  dds::px4::StatusMsg m{};
+  m.timestamp = dds::px4::micros(dds::wall_now_s());
+  m.arming_state = d.px4.armed() ? dds::px4::kArmingStateArmed : 1;
+  m.nav_state = m.nav_state_user_intention = d.px4.nav_state();
+  m.system_id = d.link.px4_system_id;
+  m.component_id = 1;
+  m.vehicle_type = 1;  // rotary wing
+  m.pre_flight_checks_pass = true;
+  dds_write(d.px4_status, &m);
 }
 
 void Fleet::step(double dt_s, double now_s) {
   const double wall = dds::wall_now_s();
   for (auto& dp : drones_) {
     Drone& d = *dp;
-    const sim::DroneCommand command = d.failsafe.active(now_s, d.state);
-    if (config_.verbose && d.failsafe.engaged() && !d.was_engaged)
-      std::printf("dronesim: '%s' failsafe: no command for %.2f s, hovering at (%.2f, %.2f, %.2f)\n", d.id.c_str(),
-                  config_.failsafe_timeout_s, command.p.x(), command.p.y(), command.p.z());
-    d.was_engaged = d.failsafe.engaged();
+    const bool px4 = d.link.profile == sim::LinkProfile::kPx4;
+    const sim::DroneCommand command = px4 ? d.px4.active(now_s, d.state) : d.failsafe.active(now_s, d.state);
+    if (px4) {
+      if (config_.verbose && d.was_offboard && !d.px4.offboard())
+        std::printf("dronesim: '%s' PX4 left offboard: no OffboardControlMode for %.2f s, holding at (%.2f, %.2f, %.2f)\n",
+                    d.id.c_str(), config_.failsafe_timeout_s, command.p.x(), command.p.y(), command.p.z());
+      if (d.was_offboard != d.px4.offboard() || now_s >= d.next_status_s) {
+        publish_px4_status(d);
+        d.next_status_s = now_s + kPx4StatusPeriodS;
+      }
+      d.was_offboard = d.px4.offboard();
+    } else {
+      if (config_.verbose && d.failsafe.engaged() && !d.was_engaged)
+        std::printf("dronesim: '%s' failsafe: no command for %.2f s, hovering at (%.2f, %.2f, %.2f)\n", d.id.c_str(),
+                    config_.failsafe_timeout_s, command.p.x(), command.p.y(), command.p.z());
+      d.was_engaged = d.failsafe.engaged();
+    }
     sim::step_drone(d.state, command, config_.scenario.dynamics, dt_s);
-    sim::yaw_toward_velocity(d.state, dt_s);
-    dds_write(d.odom, &d.odom_out.set(drone::encode_odometry(d.state, wall)));
+    // The commanded heading, as an autopilot's yaw controller follows it (the failsafe holds
+    // the heading it latched).
+    if (command.yaw_rad) sim::turn_toward_yaw(d.state, *command.yaw_rad, dt_s);
+    if (px4) {
+      const auto m = dds::px4::message(drone::px4::from_state(d.state), wall);
+      dds_write(d.odom, &m);
+    } else {
+      dds_write(d.odom, &d.odom_out.set(drone::encode_odometry(d.state, wall)));
+    }
     ++d.counters.odometry;
   }
   // Every odometry first: the ray casting must not delay the next drone's state. Each drone
@@ -104,7 +208,8 @@ void Fleet::step(double dt_s, double now_s) {
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
     T.translate(d.state.p);
     T.rotate(Eigen::AngleAxisd(d.state.yaw_rad, Eigen::Vector3d::UnitZ()));
-    const auto points = d.sensor.scan(config_.world, T, d.rng);
+    auto points = d.sensor.scan(config_.world, T, d.rng);
+    drone::transform_points(points, d.body_to_cloud);  // as the camera sees them
     dds_write(d.cloud, &d.cloud_out.set(points, wall));  // stamped like the odometry of this pose
     ++d.counters.clouds;
   }
@@ -112,7 +217,7 @@ void Fleet::step(double dt_s, double now_s) {
 
 void Fleet::run(const std::atomic<bool>& stop, double run_for_s) {
   const double dt = 1.0 / config_.scenario.loop.control_rate_hz;
-  std::vector<dds_attach_t> triggered(drones_.size() + 1);
+  std::vector<dds_attach_t> triggered(static_cast<std::size_t>(kPerDrone) * drones_.size() + 1);
   const double start = steady_s();
   double next_tick = start;
   for (std::size_t k = 0; k < drones_.size(); ++k)
@@ -123,7 +228,12 @@ void Fleet::run(const std::atomic<bool>& stop, double run_for_s) {
       const dds_return_t n =
           dds_waitset_wait(waitset_.get(), triggered.data(), triggered.size(), static_cast<dds_duration_t>(wait * 1e9));
       const double now = steady_s();
-      for (dds_return_t k = 0; k < n; ++k) take_commands(*drones_[static_cast<std::size_t>(triggered[static_cast<std::size_t>(k)])], now);
+      for (dds_return_t k = 0; k < n; ++k) {
+        const auto a = static_cast<std::size_t>(triggered[static_cast<std::size_t>(k)]);
+        Drone& d = *drones_[a / kPerDrone];
+        if (a % kPerDrone == 0) take_commands(d, now);
+        else take_px4_inputs(d, now);
+      }
       if (now < next_tick) continue;
     }
     step(dt, steady_s());
@@ -137,8 +247,12 @@ std::string Fleet::summary() const {
   std::vector<double> all;
   for (const auto& d : drones_) {
     s << "dronesim: '" << d->id << "': odometry " << d->counters.odometry << ", clouds " << d->counters.clouds
-      << ", commands " << d->counters.commands << ", refused " << d->counters.refused_total() << ", failsafe engaged "
-      << d->failsafe.engagements() << " times\n";
+      << ", commands " << d->counters.commands << ", refused " << d->counters.refused_total();
+    if (d->link.profile == sim::LinkProfile::kPx4)
+      s << ", PX4 " << (d->px4.armed() ? "armed" : "disarmed") << (d->px4.offboard() ? " in offboard" : "")
+        << ", left offboard " << d->px4.offboard_losses() << " times\n";
+    else
+      s << ", failsafe engaged " << d->failsafe.engagements() << " times\n";
     all.insert(all.end(), d->latency_ms.begin(), d->latency_ms.end());
   }
   char line[160];

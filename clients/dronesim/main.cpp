@@ -1,13 +1,14 @@
 // flockxr-dronesim: N simulated drones on the DDS drone link, from the simulation core and
-// the same scenario files as the server. Each publishes rt/<id>/odom (nav_msgs/Odometry) and
-// rt/<id>/cloud (sensor_msgs/PointCloud2), follows rt/<id>/cmd
-// (trajectory_msgs/MultiDOFJointTrajectory) and hovers when commands stop.
+// the same scenario files as the server. Each speaks its scenario entry's profile: ros2
+// (/<id>/odom, /<id>/cloud, /<id>/cmd), mavros (MAVROS' names) or px4 (px4_msgs in NED, as
+// PX4's uXRCE-DDS bridge), follows its commands and hovers when they stop.
 #include "fleet.hpp"
 
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <csignal>
+#include <cstdio>
 #include <ctime>
 #include <iostream>
 #include <sstream>
@@ -27,9 +28,9 @@ std::vector<std::string> split(const std::string& s) {
 
 int main(int argc, char** argv) {
   using namespace flockxr;
-  CLI::App app{"FlockXR drone simulator: simulated drones over DDS (ROS 2 topics rt/<drone>/odom, cloud, cmd)."};
+  CLI::App app{"FlockXR drone simulator: simulated drones over DDS, each in its scenario entry's link profile (ros2, mavros, px4)."};
   std::string scenario_path, world_path, drone_list;
-  bool all = false, quiet = false;
+  bool all = false, quiet = false, px4_preflight = false;
   int domain = -1;
   double failsafe_s = 0.5, run_for_s = 0.0;
   app.add_option("--scenario", scenario_path, "Scenario file (drones, dynamics, sensor, world, rate)")->required();
@@ -40,8 +41,11 @@ int main(int argc, char** argv) {
   app.add_option("--failsafe-timeout", failsafe_s, "Hover when commands stop for this long [s]")
       ->capture_default_str()->check(CLI::PositiveNumber);
   app.add_option("--run-for", run_for_s, "Stop after this many seconds (0: until SIGINT or SIGTERM)");
+  app.add_flag("--px4-preflight-done", px4_preflight,
+               "px4 drones start armed and enter offboard at the first heartbeat (else they wait for the admin's arm and offboard)");
   app.add_flag("--quiet", quiet, "Print only the summary");
   CLI11_PARSE(app, argc, argv);
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // each event line reaches a log file as it happens
 
   auto loaded = sim::load_scenario(scenario_path);
   if (!loaded.scenario) {
@@ -54,6 +58,7 @@ int main(int argc, char** argv) {
   config.domain = domain;
   config.failsafe_timeout_s = failsafe_s;
   config.verbose = !quiet;
+  config.px4_preflight_done = px4_preflight;
   if (!world_path.empty()) {
     auto other = sim::load_scenario(world_path);
     if (!other.scenario) {
@@ -86,7 +91,8 @@ int main(int argc, char** argv) {
   }
   auto& fleet = *std::get<std::unique_ptr<dronesim::Fleet>>(opened);
   std::cout << "flockxr-dronesim: " << config.drones.size() << " drones (";
-  for (std::size_t k = 0; k < config.drones.size(); ++k) std::cout << (k ? ", " : "") << spawns[config.drones[k]].id;
+  for (std::size_t k = 0; k < config.drones.size(); ++k)
+    std::cout << (k ? ", " : "") << spawns[config.drones[k]].id << " " << sim::to_string(spawns[config.drones[k]].dds.profile);
   std::cout << ") at " << config.scenario.loop.control_rate_hz << " Hz, clouds at " << config.scenario.sensor.rate_hz
             << " Hz, failsafe after " << failsafe_s << " s" << std::endl;
 

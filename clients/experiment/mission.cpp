@@ -147,7 +147,7 @@ RunLog run_mission(const sim::Scenario& sc, Condition condition, unsigned seed) 
 
     for (std::size_t i = 0; i < n; ++i) {
       const auto& c = step.commands[i];
-      sim::step_drone(drones[i], sim::DroneCommand{c.p, c.v, c.a}, sc.dynamics, dt);
+      sim::step_drone(drones[i], sim::DroneCommand{c.p, c.v, c.a, std::nullopt}, sc.dynamics, dt);
       turn_toward_motion(drones[i], dt);
     }
   }

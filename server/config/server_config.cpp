@@ -104,6 +104,17 @@ ServerConfig parse(const YAML::Node& root_node, const std::filesystem::path& fol
     config::require_positive(s, "max_pose_gap_s", l.max_pose_gap_s);
     config::require_positive(s, "max_speed_mps", l.max_speed_mps);
     if (l.max_cloud_points == 0) s.fail("max_cloud_points", "must be > 0");
+    s.read("multicast_discovery", out.dds_multicast_discovery);
+    if (const auto peers = s.get("peers")) {
+      if (!peers.IsSequence()) s.fail("peers", "expected a list of host names or addresses");
+      for (std::size_t i = 0; i < peers.size(); ++i) {
+        const std::string peer = peers[i].IsScalar() ? peers[i].as<std::string>() : std::string();
+        // Host names, IPv4 and IPv6 addresses only: the peer goes into Cyclone's XML.
+        if (peer.empty() || peer.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789.-:[]") != std::string::npos)
+          s.fail("peers", "entry " + std::to_string(i) + " is not a host name or address");
+        out.dds_peers.push_back(peer);
+      }
+    }
     s.finish();
   }
   std::set<std::string> dds_ids;

@@ -24,6 +24,10 @@ struct ServerConfig {
   /// The DDS drone link (used when a scenario has `link: dds` drones).
   int dds_domain = -1;  ///< negative: the domain of CYCLONEDDS_URI's configuration (else 0)
   drone::LinkLimits dds_limits;
+  /// Discovery beyond CYCLONEDDS_URI's configuration: SPDP multicast (stock ROS 2 nodes find
+  /// the server unaided; trusted networks only) and unicast peers (the drones' addresses).
+  bool dds_multicast_discovery = false;
+  std::vector<std::string> dds_peers;
   std::vector<SessionEntry> sessions;
 };
 

@@ -3,19 +3,21 @@
 # compile the generated .c into every consumer).
 enable_language(C)
 find_package(CycloneDDS REQUIRED)
-idlc_generate(TARGET flockxr_dds_idl FILES ${PROJECT_SOURCE_DIR}/schema/drone_link.idl WARNINGS no-implicit-extensibility)
-add_library(flockxr_dds_types STATIC ${CMAKE_CURRENT_BINARY_DIR}/drone_link.c)
+idlc_generate(TARGET flockxr_dds_idl FILES ${PROJECT_SOURCE_DIR}/schema/drone_link.idl ${PROJECT_SOURCE_DIR}/schema/px4_msgs.idl
+              WARNINGS no-implicit-extensibility)
+set(FLOCKXR_DDS_GENERATED ${CMAKE_CURRENT_BINARY_DIR}/drone_link.c ${CMAKE_CURRENT_BINARY_DIR}/px4_msgs.c)
+add_library(flockxr_dds_types STATIC ${FLOCKXR_DDS_GENERATED})
 add_dependencies(flockxr_dds_types flockxr_dds_idl)
-set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/drone_link.c PROPERTIES GENERATED TRUE)
+set_source_files_properties(${FLOCKXR_DDS_GENERATED} PROPERTIES GENERATED TRUE)
 target_include_directories(flockxr_dds_types PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(flockxr_dds_types PUBLIC CycloneDDS::ddsc)
 
 # What the server and the drones share: participants, QoS, topics, and the copies between the
 # ROS 2 messages and the link core's views.
-add_library(flockxr_dds participant.cpp wire.cpp)
+add_library(flockxr_dds participant.cpp wire.cpp px4_wire.cpp profile.cpp)
 add_library(flockxr::dds ALIAS flockxr_dds)
 target_include_directories(flockxr_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(flockxr_dds PUBLIC flockxr_dds_types flockxr::drone PRIVATE flockxr::options)
+target_link_libraries(flockxr_dds PUBLIC flockxr_dds_types flockxr::drone flockxr::scenario PRIVATE flockxr::options)
 
 # The server's side: readers, watchdog and command writers, handing samples to drone actors.
 add_library(flockxr_dds_link dds_link.cpp)

@@ -1,6 +1,8 @@
 #include "dds/dds_link.hpp"
 
 #include "common/messages.hpp"
+#include "dds/profile.hpp"
+#include "dds/px4_wire.hpp"
 #include "dds/wire.hpp"
 
 #include <algorithm>
@@ -13,6 +15,28 @@ namespace {
 
 constexpr std::uint32_t kBatch = 16;
 constexpr dds_attach_t kStop = -1;
+/// Waitset attachments per drone: odometry, cloud, PX4's acks, PX4's status.
+constexpr dds_attach_t kPerDrone = 4;
+
+const char* px4_result(std::uint8_t r) {
+  static const char* names[] = {"accepted", "temporarily rejected", "denied", "unsupported", "failed", "in progress", "cancelled"};
+  return r < 7 ? names[r] : "answered";
+}
+const char* px4_command_name(std::uint32_t c) {
+  return c == dds::px4::kCmdComponentArmDisarm ? "arm/disarm" : c == dds::px4::kCmdDoSetMode ? "mode change" : "a command";
+}
+std::string px4_nav_state(std::uint8_t n) {
+  switch (n) {
+    case dds::px4::kNavStateOffboard: return "offboard";
+    case dds::px4::kNavStateAutoLoiter: return "hold";
+    case 0: return "manual";
+    case 1: return "altitude";
+    case 2: return "position";
+    case 5: return "return";
+    case 18: return "land";
+    default: return "mode " + std::to_string(n);
+  }
+}
 
 double steady_now_s() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
@@ -34,7 +58,7 @@ void take_all(dds_entity_t reader, F&& f) {
 }  // namespace
 
 std::variant<std::unique_ptr<DdsLink>, std::string> DdsLink::open(const DdsLinkConfig& config) {
-  auto p = make_participant(config.domain);
+  auto p = make_participant(config.domain, config.discovery);
   if (auto* why = std::get_if<std::string>(&p)) return *why;
   return std::unique_ptr<DdsLink>(new DdsLink(config, std::move(std::get<Entity>(p))));
 }
@@ -47,29 +71,85 @@ DdsLink::DdsLink(const DdsLinkConfig& config, Entity participant)
 
 DdsLink::~DdsLink() { stop(); }
 
-std::string DdsLink::add_drone(const std::string& id, const std::function<caf::actor(CommandSink)>& spawn) {
+std::string DdsLink::add_drone(const sim::DroneSpawn& spawn, const std::function<caf::actor(CommandSink)>& spawn_actor) {
   if (thread_.joinable()) return "the DDS link is already running";
-  auto d = std::make_unique<Drone>(Drone{id, {}, 0, 0, 0, drone::DroneInbox(config_.limits),
-                                         std::make_shared<std::atomic<std::uint64_t>>(0),
-                                         std::make_shared<std::atomic<std::uint64_t>>(0), {}});
+  const std::string& id = spawn.id;
+  const auto& link = spawn.dds;
+  auto d = std::make_unique<Drone>();
+  d->id = id;
+  d->link = link;
+  d->inbox = drone::DroneInbox(config_.limits, frame_rules(link));
+  d->commands_written = std::make_shared<std::atomic<std::uint64_t>>(0);
+  d->command_errors = std::make_shared<std::atomic<std::uint64_t>>(0);
   const dds_entity_t pp = participant_.get();
-  d->odom = make_reader(pp, odometry_type(), topic_name(id, "odom"), Profile::kSensorData);
-  d->cloud = make_reader(pp, cloud_type(), topic_name(id, "cloud"), Profile::kSensorData);
-  d->cmd = make_writer(pp, command_type(), topic_name(id, "cmd"), Profile::kDefault);
-  for (dds_entity_t e : {d->odom, d->cloud, d->cmd})
+  const bool px4 = link.profile == sim::LinkProfile::kPx4;
+  // Readers best effort: they match best-effort and reliable writers alike.
+  d->odom = px4 ? make_reader(pp, px4::odometry_type(), dds_topic(link.odom_topic), Profile::kSensorData)
+                : make_reader(pp, odometry_type(), dds_topic(link.odom_topic), Profile::kSensorData);
+  d->cloud = make_reader(pp, cloud_type(), dds_topic(link.cloud_topic), Profile::kSensorData);
+  d->cmd = px4 ? make_writer(pp, px4::setpoint_type(), dds_topic(link.cmd_topic), Profile::kDefault)
+               : make_writer(pp, command_type(), dds_topic(link.cmd_topic), Profile::kDefault);
+  std::vector<dds_entity_t> made{d->odom, d->cloud, d->cmd};
+  if (px4) {
+    d->px4_heartbeat = make_writer(pp, px4::offboard_mode_type(), dds_topic(link.px4_topic("in/offboard_control_mode")), Profile::kDefault);
+    d->px4_command = make_writer(pp, px4::vehicle_command_type(), dds_topic(link.px4_topic("in/vehicle_command")), Profile::kDefault);
+    d->px4_ack = make_reader(pp, px4::command_ack_type(), dds_topic(link.px4_topic("out/vehicle_command_ack")), Profile::kSensorData);
+    d->px4_status = make_reader(pp, px4::status_type(), dds_topic(link.px4_topic("out/vehicle_status")), Profile::kSensorData);
+    made.insert(made.end(), {d->px4_heartbeat, d->px4_command, d->px4_ack, d->px4_status});
+  }
+  for (dds_entity_t e : made)
     if (e < 0) return "drone '" + id + "': cannot create its DDS reader or writer: " + dds_strretcode(e);
-  const auto index = static_cast<dds_attach_t>(drones_.size());
-  dds_waitset_attach(waitset_.get(), dds_create_readcondition(d->odom, DDS_ANY_STATE), 2 * index);
-  dds_waitset_attach(waitset_.get(), dds_create_readcondition(d->cloud, DDS_ANY_STATE), 2 * index + 1);
+  const auto base = kPerDrone * static_cast<dds_attach_t>(drones_.size());
+  dds_waitset_attach(waitset_.get(), dds_create_readcondition(d->odom, DDS_ANY_STATE), base);
+  dds_waitset_attach(waitset_.get(), dds_create_readcondition(d->cloud, DDS_ANY_STATE), base + 1);
+  if (px4) {
+    dds_waitset_attach(waitset_.get(), dds_create_readcondition(d->px4_ack, DDS_ANY_STATE), base + 2);
+    dds_waitset_attach(waitset_.get(), dds_create_readcondition(d->px4_status, DDS_ANY_STATE), base + 3);
+  }
 
-  CommandSink sink = [writer = d->cmd, out = std::make_shared<CommandOut>(id), mutex = std::make_shared<std::mutex>(),
-                      written = d->commands_written, errors = d->command_errors](const sim::DroneCommand& c) {
-    std::lock_guard<std::mutex> lock(*mutex);  // one message buffer per drone
-    if (dds_write(writer, &out->set(c, wall_now_s())) == DDS_RETCODE_OK) ++*written;
-    else ++*errors;
-  };
-  d->actor = spawn(std::move(sink));
+  CommandSink sink;
+  if (px4) {
+    sink = [writer = d->cmd, heartbeat = d->px4_heartbeat, written = d->commands_written,
+            errors = d->command_errors](const sim::DroneCommand& c) {
+      const double now = wall_now_s();
+      const auto setpoint = px4::message(drone::px4::to_setpoint(c), now);
+      const auto mode = px4::offboard_heartbeat(now);
+      if (dds_write(heartbeat, &mode) == DDS_RETCODE_OK && dds_write(writer, &setpoint) == DDS_RETCODE_OK) ++*written;
+      else ++*errors;
+    };
+  } else {
+    sink = [writer = d->cmd, out = std::make_shared<CommandOut>(id, link.odom_frame), mutex = std::make_shared<std::mutex>(),
+            written = d->commands_written, errors = d->command_errors](const sim::DroneCommand& c) {
+      std::lock_guard<std::mutex> lock(*mutex);  // one message buffer per drone
+      if (dds_write(writer, &out->set(c, wall_now_s())) == DDS_RETCODE_OK) ++*written;
+      else ++*errors;
+    };
+  }
+  d->actor = spawn_actor(std::move(sink));
   drones_.push_back(std::move(d));
+  return "";
+}
+
+std::string DdsLink::px4_action(const std::string& id, Px4Action action) {
+  const auto it = std::find_if(drones_.begin(), drones_.end(), [&](const auto& d) { return d->id == id; });
+  if (it == drones_.end()) return "no drone '" + id + "' on the DDS link";
+  const Drone& d = **it;
+  if (d.link.profile != sim::LinkProfile::kPx4) return "drone '" + id + "' is not a px4 drone";
+  px4::VehicleCommandMsg m{};
+  const double now = wall_now_s();
+  switch (action) {
+    case Px4Action::kArm: m = px4::vehicle_command(px4::kCmdComponentArmDisarm, 1.0f, 0.0f, d.link.px4_system_id, now); break;
+    case Px4Action::kDisarm: m = px4::vehicle_command(px4::kCmdComponentArmDisarm, 0.0f, 0.0f, d.link.px4_system_id, now); break;
+    case Px4Action::kOffboard:
+      m = px4::vehicle_command(px4::kCmdDoSetMode, 1.0f, px4::kCustomMainModeOffboard, d.link.px4_system_id, now);
+      break;
+    case Px4Action::kHold:  // PX4_CUSTOM_MAIN_MODE_AUTO (4), sub mode LOITER (3)
+      m = px4::vehicle_command(px4::kCmdDoSetMode, 1.0f, 4.0f, d.link.px4_system_id, now);
+      m.param3 = 3.0f;
+      break;
+  }
+  if (const dds_return_t rc = dds_write(d.px4_command, &m); rc != DDS_RETCODE_OK)
+    return "drone '" + id + "': cannot write its VehicleCommand: " + dds_strretcode(rc);
   return "";
 }
 
@@ -84,18 +164,51 @@ void DdsLink::stop() {
   thread_.join();
 }
 
-void DdsLink::take_odometry(std::size_t i) {
+void DdsLink::accept_odometry(std::size_t i, const drone::OdometryView& odom, double wall) {
   Drone& d = *drones_[i];
-  take_all<OdometryMsg>(d.odom, [&](const OdometryMsg& m) {
-    const auto odom = view(m);
+  const auto got = d.inbox.on_odometry(odom, steady_now_s(), wall);
+  if (!got) return;
+  const double age_ms = std::max(0.0, 1e3 * (wall - odom.stamp_s));
+  ++odometry_age_[std::min(odometry_age_.size() - 1, static_cast<std::size_t>(age_ms / kAgeBinMs))];
+  if (config_.verbose && got->presence != drone::Presence::kUnchanged)
+    std::printf("dds: drone '%s' %s\n", d.id.c_str(), got->presence == drone::Presence::kJoined ? "joined" : "rejoined");
+  caf::anon_send(d.actor, actors::odom_atom::value, got->state, got->stamp_steady_s);
+}
+
+void DdsLink::take_odometry(std::size_t i) {
+  take_all<OdometryMsg>(drones_[i]->odom, [&](const OdometryMsg& m) { accept_odometry(i, view(m), wall_now_s()); });
+}
+
+void DdsLink::take_px4_odometry(std::size_t i) {
+  Drone& d = *drones_[i];
+  take_all<px4::OdometryMsg>(d.odom, [&](const px4::OdometryMsg& m) {
+    // PX4 stamps in its boot clock: the sample is stamped on arrival (the agent runs on the
+    // drone's computer, a few ms away), so clouds pair with it by the wall clock.
     const double wall = wall_now_s();
-    const auto got = d.inbox.on_odometry(odom, steady_now_s(), wall);
-    if (!got) return;
-    const double age_ms = std::max(0.0, 1e3 * (wall - odom.stamp_s));
-    ++odometry_age_[std::min(odometry_age_.size() - 1, static_cast<std::size_t>(age_ms / kAgeBinMs))];
-    if (config_.verbose && got->presence != drone::Presence::kUnchanged)
-      std::printf("dds: drone '%s' %s\n", d.id.c_str(), got->presence == drone::Presence::kJoined ? "joined" : "rejoined");
-    caf::anon_send(d.actor, actors::odom_atom::value, got->state, got->stamp_steady_s);
+    const auto converted = drone::px4::to_enu(px4::view(m), wall);
+    if (!converted.odometry) {
+      d.inbox.count_refusal(converted.refusal);
+      return;
+    }
+    accept_odometry(i, *converted.odometry, wall);
+  });
+}
+
+void DdsLink::take_px4_reports(std::size_t i) {
+  Drone& d = *drones_[i];
+  const auto report = [&](const std::string& text) {
+    if (config_.verbose) std::printf("dds: drone '%s': %s\n", d.id.c_str(), text.c_str());
+    if (px4_reports_) px4_reports_(d.id, text);
+  };
+  take_all<px4::CommandAckMsg>(d.px4_ack, [&](const px4::CommandAckMsg& m) {
+    report(std::string("PX4 ") + px4_result(m.result) + " " + px4_command_name(m.command));
+  });
+  take_all<px4::StatusMsg>(d.px4_status, [&](const px4::StatusMsg& m) {
+    if (m.arming_state == d.px4_arming && m.nav_state == d.px4_nav) return;
+    d.px4_arming = m.arming_state;
+    d.px4_nav = m.nav_state;
+    report(std::string("PX4 ") + (m.arming_state == px4::kArmingStateArmed ? "armed" : "disarmed") + ", mode " +
+           px4_nav_state(m.nav_state));
   });
 }
 
@@ -103,7 +216,7 @@ void DdsLink::take_clouds(std::size_t i) {
   Drone& d = *drones_[i];
   std::vector<drone::PointFieldView> fields;
   take_all<CloudMsg>(d.cloud, [&](const CloudMsg& m) {
-    auto got = d.inbox.on_cloud(view(m, fields), seconds(m.header.stamp));
+    auto got = d.inbox.on_cloud(view(m, fields), seconds(m.header.stamp), frame_id(m));
     if (!got) return;
     caf::anon_send(d.actor, actors::cloud_atom::value,
                    actors::Cloud{std::make_shared<const std::vector<Eigen::Vector3f>>(std::move(got->points))}, got->pose);
@@ -111,7 +224,7 @@ void DdsLink::take_clouds(std::size_t i) {
 }
 
 void DdsLink::run() {
-  std::vector<dds_attach_t> triggered(2 * drones_.size() + 1);
+  std::vector<dds_attach_t> triggered(static_cast<std::size_t>(kPerDrone) * drones_.size() + 1);
   double next_check = steady_now_s();
   while (!stop_) {
     const dds_return_t n = dds_waitset_wait(waitset_.get(), triggered.data(), triggered.size(),
@@ -119,8 +232,15 @@ void DdsLink::run() {
     for (dds_return_t k = 0; k < n && !stop_; ++k) {
       if (triggered[static_cast<std::size_t>(k)] == kStop) continue;
       const auto a = static_cast<std::size_t>(triggered[static_cast<std::size_t>(k)]);
-      if (a % 2 == 0) take_odometry(a / 2);
-      else take_clouds(a / 2);
+      const std::size_t i = a / kPerDrone;
+      switch (a % kPerDrone) {
+        case 0:
+          if (drones_[i]->link.profile == sim::LinkProfile::kPx4) take_px4_odometry(i);
+          else take_odometry(i);
+          break;
+        case 1: take_clouds(i); break;
+        default: take_px4_reports(i); break;
+      }
     }
     const double now = steady_now_s();
     for (auto& d : drones_) {

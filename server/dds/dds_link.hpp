@@ -2,6 +2,7 @@
 
 #include "drone/core/drone_inbox.hpp"
 #include "dds/participant.hpp"
+#include "sim/scenario/scenario.hpp"
 
 #include <caf/all.hpp>
 
@@ -19,21 +20,34 @@ namespace flockxr::dds {
 
 struct DdsLinkConfig {
   int domain = -1;            ///< DDS domain id; negative: CYCLONEDDS_URI's, else 0
+  Discovery discovery;        ///< multicast discovery and peers beyond CYCLONEDDS_URI's
   drone::LinkLimits limits;   ///< validation and the silence watchdog (lost_after_s)
   double watchdog_period_s = 0.05;  ///< how often silence is checked [s]
   bool verbose = true;        ///< joins, losses and first refusals on stdout
 };
 
-/// Writes a drone's command set-point (rt/<drone>/cmd). Safe from any thread; never blocks
-/// longer than the writer's reliability blocking time (2 ms).
+/// Writes a drone's command set-point (with its heading) on the drone's command topic; for a
+/// px4 drone also the OffboardControlMode heartbeat, with every set-point (the team loop's
+/// rate, >= 2 Hz: when the loop stops, PX4 leaves offboard). Safe from any thread; never
+/// blocks longer than the writer's reliability blocking time (2 ms).
 using CommandSink = std::function<void(const sim::DroneCommand&)>;
 
-/// The server's DDS drone link: one participant; per drone, readers of rt/<drone>/odom and
-/// rt/<drone>/cloud and a writer of rt/<drone>/cmd. One thread of its own waits on a waitset,
-/// validates each sample through the drone's DroneInbox and hands the result to the drone's
-/// actor with anon_send ((odom, DroneState, stamp), (cloud, Cloud, Isometry3d), (lost)); it
-/// never waits on an actor. A drone silent for limits.lost_after_s is reported lost; its next
-/// valid odometry rejoins it.
+/// What a PX4 drone answered or reported, one line for the session's status
+/// ("drone0: PX4 accepted arm", "drone0: PX4 armed, mode offboard").
+using Px4ReportSink = std::function<void(const std::string& drone, const std::string& text)>;
+
+/// An action on a PX4 drone that only an admin may ask for: FlockXR never arms or switches
+/// mode by itself.
+enum class Px4Action { kArm, kDisarm, kOffboard, kHold };
+
+/// The server's DDS drone link: one participant; per drone, by its profile (sim::DdsDroneLink),
+/// readers of its odometry and cloud topics and a writer of its command topic (px4: also the
+/// heartbeat and VehicleCommand writers, VehicleStatus and VehicleCommandAck readers). One
+/// thread of its own waits on a waitset, validates each sample through the drone's DroneInbox
+/// (frames, ranges; PX4's NED/FRD converted to ENU/FLU first) and hands the result to the
+/// drone's actor with anon_send ((odom, DroneState, stamp), (cloud, Cloud, Isometry3d),
+/// (lost)); it never waits on an actor. A drone silent for limits.lost_after_s is reported
+/// lost; its next valid odometry rejoins it.
 class DdsLink {
  public:
   static std::variant<std::unique_ptr<DdsLink>, std::string> open(const DdsLinkConfig& config);
@@ -41,9 +55,15 @@ class DdsLink {
   DdsLink(const DdsLink&) = delete;
   DdsLink& operator=(const DdsLink&) = delete;
 
-  /// Adds drone `id` before start(): `spawn` gets the drone's command sink and returns the
-  /// actor that receives its samples. Returns an error ("" on success).
-  std::string add_drone(const std::string& id, const std::function<caf::actor(CommandSink)>& spawn);
+  /// Adds the `link: dds` drone `drone` before start(): `spawn` gets the drone's command sink
+  /// and returns the actor that receives its samples. Returns an error ("" on success).
+  std::string add_drone(const sim::DroneSpawn& drone, const std::function<caf::actor(CommandSink)>& spawn);
+
+  /// Where PX4's answers and state changes go (before start()).
+  void on_px4_report(Px4ReportSink sink) { px4_reports_ = std::move(sink); }
+  /// Sends `action` to the px4 drone `id` (VehicleCommand); "" or why not (unknown drone, not
+  /// px4, write failed). Safe from any thread.
+  std::string px4_action(const std::string& id, Px4Action action);
 
   /// Starts the link's thread.
   void start();
@@ -61,12 +81,18 @@ class DdsLink {
   explicit DdsLink(const DdsLinkConfig& config, Entity participant);
   void run();
   void take_odometry(std::size_t i);
+  void take_px4_odometry(std::size_t i);
   void take_clouds(std::size_t i);
+  void take_px4_reports(std::size_t i);
+  void accept_odometry(std::size_t i, const drone::OdometryView& odom, double wall_s);
 
   struct Drone {
     std::string id;
+    sim::DdsDroneLink link;
     caf::actor actor;
     dds_entity_t odom = 0, cloud = 0, cmd = 0;
+    dds_entity_t px4_heartbeat = 0, px4_command = 0, px4_ack = 0, px4_status = 0;  ///< px4 only
+    std::uint8_t px4_arming = 0, px4_nav = 0;  ///< the last VehicleStatus seen (0: none)
     drone::DroneInbox inbox;
     std::shared_ptr<std::atomic<std::uint64_t>> commands_written, command_errors;
     std::array<bool, drone::kRefusalKinds> reported{};
@@ -77,6 +103,7 @@ class DdsLink {
   Entity waitset_;
   dds_entity_t guard_ = 0;
   std::vector<std::unique_ptr<Drone>> drones_;
+  Px4ReportSink px4_reports_;
   /// Age of accepted odometry at arrival (wall clocks), 0.05 ms bins up to 200 ms.
   static constexpr double kAgeBinMs = 0.05;
   std::array<std::uint64_t, 4000> odometry_age_{};

@@ -9,6 +9,7 @@
 #include <string_view>
 #include <utility>
 #include <variant>
+#include <vector>
 
 namespace flockxr::dds {
 
@@ -36,13 +37,31 @@ class Entity {
   dds_entity_t handle_ = 0;
 };
 
-/// ROS 2's QoS profiles: sensor data (best effort, keep last 5) for odometry and clouds,
-/// the default (reliable, keep last 10) for commands.
-enum class Profile { kSensorData, kDefault };
+/// The QoS of the link's readers and writers (all volatile):
+/// - kSensorData: ROS 2's sensor-data profile (best effort, keep last 5). Readers with it
+///   match best-effort and reliable writers alike; MAVROS publishes odometry with it.
+/// - kDefault: ROS 2's default profile (reliable, keep last 10), for commands.
+/// - kPx4Out: what PX4's uXRCE-DDS client writes with (best effort, transient local, keep
+///   last 1); flockxr-dronesim's px4 profile writes like it.
+enum class Profile { kSensorData, kDefault, kPx4Out };
+
+/// How participants find each other beyond CYCLONEDDS_URI's configuration (which still
+/// applies; these are added to it).
+struct Discovery {
+  /// SPDP over multicast, as a stock ROS 2 node discovers (only on a trusted network: anyone
+  /// on it sees the drone link). Off: unicast to the configured peers only.
+  bool multicast = false;
+  std::vector<std::string> peers;  ///< unicast discovery addresses (host names or IPs of the drones)
+};
 
 /// A participant in `domain` (negative: the domain of CYCLONEDDS_URI's configuration, else 0)
 /// with USER_DATA "enclave=/;" as rmw_cyclonedds sets it; or the reason it failed.
-std::variant<Entity, std::string> make_participant(int domain);
+/// `discovery` beyond the default creates the domain with CYCLONEDDS_URI's configuration plus
+/// multicast discovery and the peers (domain 0 when `domain` is negative).
+std::variant<Entity, std::string> make_participant(int domain, const Discovery& discovery = {});
+
+/// The Cyclone configuration fragment for `discovery` ("" when it adds nothing).
+std::string discovery_config(const Discovery& discovery);
 
 /// "rt/<drone>/<leaf>": the ROS 2 topic /<drone>/<leaf>.
 std::string topic_name(std::string_view drone, std::string_view leaf);

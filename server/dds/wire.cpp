@@ -24,6 +24,8 @@ builtin_interfaces_msg_dds__Time_ stamp(double s) {
 drone::OdometryView view(const OdometryMsg& m) {
   drone::OdometryView o;
   o.stamp_s = seconds(m.header.stamp);
+  o.frame_id = m.header.frame_id ? std::string_view(m.header.frame_id) : std::string_view();
+  o.child_frame_id = m.child_frame_id ? std::string_view(m.child_frame_id) : std::string_view();
   const auto& p = m.pose.pose.position;
   const auto& q = m.pose.pose.orientation;
   o.position = {p.x, p.y, p.z};
@@ -56,7 +58,11 @@ drone::CommandView view(const CommandMsg& m) {
   if (c.points == 0) return c;
   const auto& p = m.points._buffer[0];
   c.transforms = p.transforms._length;
-  if (c.transforms > 0) c.position = vec(p.transforms._buffer[0].translation);
+  if (c.transforms > 0) {
+    const auto& t = p.transforms._buffer[0];
+    c.position = vec(t.translation);
+    c.rotation_xyzw = {t.rotation.x, t.rotation.y, t.rotation.z, t.rotation.w};
+  }
   if (p.velocities._length > 0) c.velocity = vec(p.velocities._buffer[0].linear);
   if (p.accelerations._length > 0) c.acceleration = vec(p.accelerations._buffer[0].linear);
   return c;
@@ -97,7 +103,11 @@ const CloudMsg& CloudOut::set(std::span<const Eigen::Vector3f> points, double st
   return msg;
 }
 
-CommandOut::CommandOut(std::string drone_id) : joint(std::move(drone_id)) {}
+std::string_view frame_id(const CloudMsg& m) {
+  return m.header.frame_id ? std::string_view(m.header.frame_id) : std::string_view();
+}
+
+CommandOut::CommandOut(std::string drone_id, std::string frame_id) : joint(std::move(drone_id)), frame(std::move(frame_id)) {}
 
 const CommandMsg& CommandOut::set(const sim::DroneCommand& c, double stamp_s) {
   msg.header.stamp = stamp(stamp_s);
@@ -105,7 +115,8 @@ const CommandMsg& CommandOut::set(const sim::DroneCommand& c, double stamp_s) {
   joint_ptr = c_str(joint);
   msg.joint_names = {1, 1, &joint_ptr, false};
   transform.translation = vec(c.p);
-  transform.rotation = {0.0, 0.0, 0.0, 1.0};
+  const Eigen::Vector4d q = drone::yaw_quaternion(c.yaw_rad.value_or(0.0));
+  transform.rotation = {q.x(), q.y(), q.z(), q.w()};
   velocity.linear = vec(c.v);
   acceleration.linear = vec(c.a);
   point.transforms = {1, 1, &transform, false};

@@ -7,6 +7,7 @@
 #include "drone_link.h"
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace flockxr::dds {
@@ -27,6 +28,8 @@ drone::OdometryView view(const OdometryMsg& m);
 /// The cloud's view; `fields` holds the field views it points into.
 drone::PointCloudView view(const CloudMsg& m, std::vector<drone::PointFieldView>& fields);
 drone::CommandView view(const CommandMsg& m);
+/// The cloud's header.frame_id ("" when unset).
+std::string_view frame_id(const CloudMsg& m);
 
 /// A message to write that owns what its C struct points to (strings, sequences); set()
 /// refreshes every pointer, so copies stay valid.
@@ -47,11 +50,13 @@ struct CloudOut {
   std::vector<sensor_msgs_msg_dds__PointField_> fields;
 };
 struct CommandOut {
-  explicit CommandOut(std::string drone_id);
-  /// One point: transforms[0] = position (no rotation), velocities[0], accelerations[0].
+  /// Commands to `drone_id` (the joint name) in `frame_id` (the map frame the drone's odometry is in).
+  CommandOut(std::string drone_id, std::string frame_id);
+  /// One point: transforms[0] = position and heading (rotation about z by c.yaw_rad, none:
+  /// identity), velocities[0], accelerations[0].
   const CommandMsg& set(const sim::DroneCommand& c, double stamp_s);
   CommandMsg msg{};
-  std::string joint, frame = "map";
+  std::string joint, frame;
   char* joint_ptr = nullptr;
   trajectory_msgs_msg_dds__MultiDOFJointTrajectoryPoint_ point{};
   geometry_msgs_msg_dds__Transform_ transform{};

@@ -1,5 +1,6 @@
 #include "drone/core/drone_inbox.hpp"
 #include "drone/core/failsafe.hpp"
+#include "drone/core/heading.hpp"
 #include "drone/core/link_codec.hpp"
 
 #include <doctest/doctest.h>
@@ -149,6 +150,69 @@ TEST_CASE("a command takes the first point's transform, velocity and acceleratio
   CHECK(drone::decode_command(c, {}).refusal == Refusal::kEmptyCommand);
 }
 
+TEST_CASE("a command's heading round-trips through the rotation of its transform, the short way round") {
+  for (const double yaw : {0.0, 0.5, -1.2, 3.0, -3.1, M_PI}) {
+    const Eigen::Vector4d q = drone::yaw_quaternion(yaw);
+    CHECK(q.norm() == doctest::Approx(1.0));
+    CHECK(q.x() == 0.0);
+    CHECK(q.y() == 0.0);
+    drone::CommandView c;
+    c.points = 1;
+    c.transforms = 1;
+    c.rotation_xyzw = q;
+    const auto r = drone::decode_command(c, {});
+    REQUIRE(r.command);
+    REQUIRE(r.command->yaw_rad);
+    CHECK(std::remainder(*r.command->yaw_rad - yaw, 2.0 * M_PI) == doctest::Approx(0.0).epsilon(1e-12));
+  }
+  // Eigen's rotation agrees: the body x axis points along the heading.
+  const Eigen::Vector4d q = drone::yaw_quaternion(0.7);
+  const Eigen::Vector3d x = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()) * Eigen::Vector3d::UnitX();
+  CHECK(std::atan2(x.y(), x.x()) == doctest::Approx(0.7));
+  // The heading of a tilted body is the horizontal direction of its x axis.
+  const Eigen::Quaterniond tilted = Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitY());
+  CHECK(drone::yaw_of({tilted.x(), tilted.y(), tilted.z(), tilted.w()}) == doctest::Approx(0.4));
+}
+
+TEST_CASE("a command whose rotation is not a unit quaternion or is NaN is refused") {
+  drone::CommandView c;
+  c.points = 1;
+  c.transforms = 1;
+  c.rotation_xyzw = {0.0, 0.0, 0.0, 0.0};
+  CHECK(drone::decode_command(c, {}).refusal == Refusal::kBadQuaternion);
+  c.rotation_xyzw = {0.0, 0.0, kNan, 1.0};
+  CHECK(drone::decode_command(c, {}).refusal == Refusal::kNonFinite);
+}
+
+TEST_CASE("the heading rule: toward the commanded motion, held when nearly still, the team law's yaw first") {
+  drone::HeadingRule rule(0.1);
+  sim::DroneCommand c;
+  GIVEN("a drone at heading 1.0 rad that has not been commanded to move") {
+    rule.on_odometry(1.0);
+    CHECK(rule.heading(c) == doctest::Approx(1.0));
+    WHEN("a command moves it along -y") {
+      c.v = {0.0, -0.5, 0.2};
+      CHECK(rule.heading(c) == doctest::Approx(-M_PI / 2));
+      THEN("a nearly still command holds that heading, and odometry no longer moves it") {
+        c.v = {0.05, 0.05, 0.0};
+        rule.on_odometry(2.0);
+        CHECK(rule.heading(c) == doctest::Approx(-M_PI / 2));
+      }
+      THEN("a climb alone does not turn it") {
+        c.v = {0.0, 0.0, 1.0};
+        CHECK(rule.heading(c) == doctest::Approx(-M_PI / 2));
+      }
+      THEN("a yaw given by the team law wins over the motion and is held after") {
+        c.yaw_rad = 0.3;
+        CHECK(rule.heading(c) == doctest::Approx(0.3));
+        c.yaw_rad.reset();
+        c.v = Eigen::Vector3d::Zero();
+        CHECK(rule.heading(c) == doctest::Approx(0.3));
+      }
+    }
+  }
+}
+
 TEST_CASE("a remote stamp moves onto the steady clock by its age") {
   CHECK(drone::to_steady_clock(99.9, 100.0, 5.0) == doctest::Approx(4.9));
   CHECK(drone::to_steady_clock(100.5, 100.0, 5.0) == doctest::Approx(5.0));  // a clock ahead: age 0
@@ -209,7 +273,7 @@ TEST_CASE("the failsafe hovers before the first command and where it was when co
   s.p = {1, 1, 1};
   CHECK(fs.active(0.0, s).p == s.p);
   CHECK(fs.engaged());
-  const sim::DroneCommand go{{5, 0, 1}, {1, 0, 0}, {0, 0, 0}};
+  const sim::DroneCommand go{{5, 0, 1}, {1, 0, 0}, {0, 0, 0}, std::nullopt};
   fs.on_command(go, 1.0);
   CHECK(fs.active(1.2, s).p == go.p);
   CHECK_FALSE(fs.engaged());
@@ -219,6 +283,7 @@ TEST_CASE("the failsafe hovers before the first command and where it was when co
   CHECK(hover.p == Eigen::Vector3d(2, 0, 1));
   CHECK(hover.v == Eigen::Vector3d::Zero());
   s.p = {2.1, 0, 1};
+  CHECK(hover.yaw_rad == s.yaw_rad);  // the heading is held too
   CHECK(fs.active(1.8, s).p == Eigen::Vector3d(2, 0, 1));  // latched, does not creep
   CHECK(fs.engagements() == 1);
   fs.on_command(go, 2.0);

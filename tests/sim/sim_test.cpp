@@ -58,7 +58,7 @@ TEST_CASE("drone dynamics track a command with a lag and respect their limits") 
   DroneDynamicsConfig c;
   DroneState s;
   s.p = Vector3d(0, 0, 1);
-  const DroneCommand hover{Vector3d(1, 0, 1), Vector3d::Zero(), Vector3d::Zero()};
+  const DroneCommand hover{Vector3d(1, 0, 1), Vector3d::Zero(), Vector3d::Zero(), std::nullopt};
   double fastest = 0.0;
   for (int i = 0; i < 50 * 10; ++i) {
     step_drone(s, hover, c, 0.02);
@@ -73,7 +73,7 @@ TEST_CASE("drone dynamics track a command with a lag and respect their limits") 
   CHECK(fresh.a.x() < 0.2 * c.position_gain);
   // A non-finite command holds the drone where it is.
   DroneState held = s;
-  step_drone(held, DroneCommand{Vector3d(std::numeric_limits<double>::quiet_NaN(), 0, 0), {}, {}}, c, 0.02);
+  step_drone(held, DroneCommand{Vector3d(std::numeric_limits<double>::quiet_NaN(), 0, 0), {}, {}, std::nullopt}, c, 0.02);
   CHECK(held.p.allFinite());
 }
 
@@ -131,7 +131,7 @@ TEST_CASE("a drone's link is sim by default or dds; a DDS drone's id must name t
   r = parse_scenario("goal: [1, 2, 3]\ndrones: [{position: [0, 0, 1], link: radio}]\n");
   CHECK(r.error.find("drones[0].link: expected sim or dds") != std::string::npos);
   r = parse_scenario("goal: [1, 2, 3]\ndrones: [{id: a/b, position: [0, 0, 1], link: dds}]\n");
-  CHECK(r.error.find("drones[0].id: a DDS drone's id names its topics") != std::string::npos);
+  CHECK(r.error.find("drones[0].id: 'a/b' is not a ROS 2 name") != std::string::npos);
 }
 
 TEST_CASE("scenario errors name the key and the reason") {

@@ -22,7 +22,7 @@ LinkCounters& LinkCounters::operator+=(const LinkCounters& o) {
   return *this;
 }
 
-DroneInbox::DroneInbox(const LinkLimits& limits) : limits_(limits) {}
+DroneInbox::DroneInbox(const LinkLimits& limits, FrameRules frames) : limits_(limits), frames_(std::move(frames)) {}
 
 void DroneInbox::refuse(Refusal r) {
   ++counters_.refused[static_cast<std::size_t>(r)];
@@ -31,6 +31,10 @@ void DroneInbox::refuse(Refusal r) {
 
 std::optional<DroneInbox::Odometry> DroneInbox::on_odometry(const OdometryView& odom, double now_steady_s,
                                                             double now_wall_s) {
+  if (!frames_.odometry_frames_match(odom.frame_id, odom.child_frame_id)) {
+    refuse(Refusal::kUnknownFrame);
+    return std::nullopt;
+  }
   const auto decoded = decode_odometry(odom, limits_);
   if (!decoded.state) {
     refuse(decoded.refusal);
@@ -50,7 +54,13 @@ std::optional<DroneInbox::Odometry> DroneInbox::on_odometry(const OdometryView& 
   return out;
 }
 
-std::optional<DroneInbox::Cloud> DroneInbox::on_cloud(const PointCloudView& cloud, double stamp_s) {
+std::optional<DroneInbox::Cloud> DroneInbox::on_cloud(const PointCloudView& cloud, double stamp_s,
+                                                      std::string_view frame_id) {
+  const auto to_body = frames_.cloud_to_body(frame_id);
+  if (!to_body) {
+    refuse(Refusal::kUnknownFrame);
+    return std::nullopt;
+  }
   auto decoded = decode_cloud(cloud, limits_);
   if (!decoded.points) {
     refuse(decoded.refusal);
@@ -65,6 +75,7 @@ std::optional<DroneInbox::Cloud> DroneInbox::on_cloud(const PointCloudView& clou
   }
   ++counters_.clouds;
   counters_.dropped_points += decoded.dropped_non_finite;
+  transform_points(*decoded.points, *to_body);
   return Cloud{std::move(*decoded.points), nearest->pose};
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "drone/core/frames.hpp"
 #include "drone/core/link_codec.hpp"
 
 #include <array>
@@ -24,12 +25,13 @@ struct LinkCounters {
 /// What changed in a drone's presence on the link.
 enum class Presence { kUnchanged, kJoined, kLost, kRejoined };
 
-/// The server's side of one drone's link: validates what arrives, pairs each cloud with the
-/// odometry pose nearest to its stamp, and watches for silence (the drone is lost after
+/// The server's side of one drone's link: validates what arrives (odometry in the expected
+/// frames, clouds in a known frame, moved into the body), pairs each cloud with the odometry
+/// pose nearest to its stamp, and watches for silence (the drone is lost after
 /// `lost_after_s` without valid odometry, and rejoins with the next one). Single-threaded.
 class DroneInbox {
  public:
-  explicit DroneInbox(const LinkLimits& limits = {});
+  explicit DroneInbox(const LinkLimits& limits = {}, FrameRules frames = {});
 
   struct Odometry {
     sim::DroneState state;
@@ -43,8 +45,11 @@ class DroneInbox {
     std::vector<Eigen::Vector3f> points;  ///< body frame [m]
     Eigen::Isometry3d pose;               ///< body to inertial at the cloud's stamp
   };
-  /// A cloud stamped `stamp_s` (the drone's clock); none when refused.
-  std::optional<Cloud> on_cloud(const PointCloudView& cloud, double stamp_s);
+  /// A cloud stamped `stamp_s` (the drone's clock) in `frame_id`; none when refused.
+  std::optional<Cloud> on_cloud(const PointCloudView& cloud, double stamp_s, std::string_view frame_id = {});
+
+  /// Counts a sample refused before it reached the inbox (PX4's frame conversion).
+  void count_refusal(Refusal r) { refuse(r); }
 
   /// Called periodically: kLost once when the drone has fallen silent.
   Presence check(double now_steady_s);
@@ -59,6 +64,7 @@ class DroneInbox {
   void refuse(Refusal r);
 
   LinkLimits limits_;
+  FrameRules frames_;
   LinkCounters counters_;
   std::optional<Refusal> last_refusal_;
   struct StampedPose {

@@ -18,7 +18,7 @@ sim::DroneCommand CommandFailsafe::active(double now_s, const sim::DroneState& s
   if (!engaged_ && have_command_) ++engagements_;
   engaged_ = true;
   if (!latched_) {
-    hover_ = sim::DroneCommand{state.p, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+    hover_ = sim::DroneCommand{state.p, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), state.yaw_rad};
     latched_ = true;
   }
   return hover_;

@@ -5,8 +5,8 @@
 namespace flockxr::drone {
 
 /// A drone's command failsafe: it follows the newest command while commands keep coming, and
-/// hovers where it is (position latched when the failsafe engages, zero velocity and
-/// acceleration) once none arrived for `timeout_s`, and before the first one.
+/// hovers where it is (position and heading latched when the failsafe engages, zero velocity
+/// and acceleration) once none arrived for `timeout_s`, and before the first one.
 class CommandFailsafe {
  public:
   /// `timeout_s` > 0 [s].

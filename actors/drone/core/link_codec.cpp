@@ -16,6 +16,7 @@ const char* to_string(Refusal r) {
     case Refusal::kTooManyPoints: return "too_many_points";
     case Refusal::kNoPose: return "no_pose";
     case Refusal::kEmptyCommand: return "empty_command";
+    case Refusal::kUnknownFrame: return "unknown_frame";
     case Refusal::kCount: break;
   }
   return "unknown";
@@ -57,7 +58,7 @@ OdometryView encode_odometry(const sim::DroneState& state, double stamp_s) {
   OdometryView o;
   o.stamp_s = stamp_s;
   o.position = state.p;
-  o.orientation_xyzw = {q.x(), q.y(), q.z(), q.w()};
+  o.orientation_xyzw = yaw_quaternion(state.yaw_rad);
   o.linear_body = q.conjugate() * state.v;
   return o;
 }
@@ -124,16 +125,30 @@ CommandResult decode_command(const CommandView& c, const LinkLimits& limits) {
   }
   const Eigen::Vector3d v = c.velocity.value_or(Eigen::Vector3d::Zero());
   const Eigen::Vector3d a = c.acceleration.value_or(Eigen::Vector3d::Zero());
-  if (!c.position.allFinite() || !v.allFinite() || !a.allFinite()) {
+  if (!c.position.allFinite() || !v.allFinite() || !a.allFinite() || !c.rotation_xyzw.allFinite()) {
     out.refusal = Refusal::kNonFinite;
+    return out;
+  }
+  if (std::abs(c.rotation_xyzw.norm() - 1.0) > limits.quaternion_tolerance) {
+    out.refusal = Refusal::kBadQuaternion;
     return out;
   }
   if (c.position.cwiseAbs().maxCoeff() > limits.max_abs_position_m || v.norm() > limits.max_speed_mps) {
     out.refusal = Refusal::kOutOfRange;
     return out;
   }
-  out.command = sim::DroneCommand{c.position, v, a};
+  out.command = sim::DroneCommand{c.position, v, a, yaw_of(c.rotation_xyzw)};
   return out;
+}
+
+Eigen::Vector4d yaw_quaternion(double yaw_rad) {
+  return {0.0, 0.0, std::sin(0.5 * yaw_rad), std::cos(0.5 * yaw_rad)};
+}
+
+double yaw_of(const Eigen::Vector4d& q) {
+  const double x = q.x(), y = q.y(), z = q.z(), w = q.w();
+  // Heading of R(q) e_x: atan2(R10, R00), scale-free in |q|.
+  return std::atan2(2.0 * (w * z + x * y), w * w + x * x - y * y - z * z);
 }
 
 double to_steady_clock(double stamp_wall_s, double now_wall_s, double now_steady_s) {

@@ -28,6 +28,7 @@ enum class Refusal : std::uint8_t {
   kTooManyPoints,   ///< cloud larger than LinkLimits::max_cloud_points
   kNoPose,          ///< cloud whose stamp has no odometry within max_pose_gap_s
   kEmptyCommand,    ///< command without a point or a transform
+  kUnknownFrame,    ///< odometry or a cloud in a frame the drone's link does not know
   kCount
 };
 inline constexpr std::size_t kRefusalKinds = static_cast<std::size_t>(Refusal::kCount);
@@ -47,6 +48,8 @@ struct LinkLimits {
 /// nav_msgs/Odometry as read: pose in the inertial frame, twist in the body frame (REP 105).
 struct OdometryView {
   double stamp_s = 0.0;                                 ///< header.stamp [s], the drone's clock
+  std::string_view frame_id;                            ///< header.frame_id (borrowed from the sample)
+  std::string_view child_frame_id;
   Eigen::Vector3d position = Eigen::Vector3d::Zero();   ///< [m], frame I
   Eigen::Vector4d orientation_xyzw{0.0, 0.0, 0.0, 1.0}; ///< body to inertial
   Eigen::Vector3d linear_body = Eigen::Vector3d::Zero();///< [m/s], frame B
@@ -97,16 +100,25 @@ std::array<PointFieldView, 3> xyz_fields();
 inline constexpr std::uint32_t kXyzPointStep = 12;
 std::vector<std::uint8_t> encode_cloud_data(std::span<const Eigen::Vector3f> points);
 
+/// The rotation about z by `yaw_rad` [rad] as a quaternion (x, y, z, w).
+Eigen::Vector4d yaw_quaternion(double yaw_rad);
+/// The heading of the body x axis in the horizontal plane [rad, (-pi, pi]] of the rotation
+/// `q_xyzw` (its ZYX yaw; for a rotation about z alone, its angle). `q_xyzw` need not be unit.
+double yaw_of(const Eigen::Vector4d& q_xyzw);
+
 /// trajectory_msgs/MultiDOFJointTrajectory's first point as read: the first transform's
-/// translation, and the first velocity and acceleration when present (else zero).
+/// translation and rotation (the heading: MAVROS takes the set-point's yaw from it), and the
+/// first velocity and acceleration when present (else zero).
 struct CommandView {
   double stamp_s = 0.0;  ///< header.stamp [s], the sender's clock
   std::size_t points = 0;
   std::size_t transforms = 0;
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Vector4d rotation_xyzw{0.0, 0.0, 0.0, 1.0};  ///< transforms[0].rotation
   std::optional<Eigen::Vector3d> velocity;
   std::optional<Eigen::Vector3d> acceleration;
 };
+/// The command with its heading (yaw_rad always set, from the rotation), or the reason it is refused.
 struct CommandResult {
   std::optional<sim::DroneCommand> command;
   Refusal refusal = Refusal::kEmptyCommand;

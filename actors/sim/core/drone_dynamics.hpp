@@ -2,6 +2,8 @@
 
 #include <Eigen/Core>
 
+#include <optional>
+
 namespace flockxr::sim {
 
 /// A quadrotor under its own flight controller, reduced to what the team law sees: a
@@ -28,6 +30,9 @@ struct DroneCommand {
   Eigen::Vector3d p = Eigen::Vector3d::Zero();  ///< [m]
   Eigen::Vector3d v = Eigen::Vector3d::Zero();  ///< [m/s]
   Eigen::Vector3d a = Eigen::Vector3d::Zero();  ///< feed-forward [m/s^2]
+  /// Heading set-point [rad] (from x toward y of the map frame). None: the team law gives no
+  /// heading and the drone link chooses one (drone/core/heading.hpp).
+  std::optional<double> yaw_rad;
 };
 
 /// Advances `state` by `dt_s` [s] toward `command`. The lag is integrated exactly
@@ -38,5 +43,9 @@ void step_drone(DroneState& state, const DroneCommand& command, const DroneDynam
 /// Turns the heading (and so the camera) toward the horizontal velocity at pi/3 rad/s when
 /// the drone moves faster than 0.1 m/s; `dt_s` [s].
 void yaw_toward_velocity(DroneState& state, double dt_s);
+
+/// Turns the heading toward `yaw_rad` [rad] the short way round at the same rate (pi/3 rad/s)
+/// over `dt_s` [s]: a drone following a commanded heading.
+void turn_toward_yaw(DroneState& state, double yaw_rad, double dt_s);
 
 }  // namespace flockxr::sim

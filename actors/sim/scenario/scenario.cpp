@@ -1,6 +1,7 @@
 #include "sim/scenario/scenario.hpp"
 
 #include "map/core/occupancy_map.hpp"
+#include "sim/scenario/drone_entry.hpp"
 #include "sim/scenario/yaml_section.hpp"
 #include "team/core/team_config.hpp"
 
@@ -48,32 +49,6 @@ void read_world(Section s, World& world) {
   });
   s.finish();
   world = World(std::move(boxes), std::move(cylinders), floor);
-}
-
-void read_drones(const YAML::Node& list, Section& parent, std::vector<DroneSpawn>& drones) {
-  if (!list.IsSequence() || list.size() == 0) parent.fail("drones", "expected a non-empty list");
-  std::set<std::string> ids;
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    Section d(list[i], parent.child("drones[" + std::to_string(i) + "]"));
-    DroneSpawn spawn;
-    spawn.id = "drone" + std::to_string(i);
-    d.read("id", spawn.id);
-    d.require("position");
-    d.read("position", spawn.position);
-    double yaw_deg = 0.0;
-    d.read("yaw_deg", yaw_deg);
-    spawn.yaw_rad = yaw_deg * M_PI / 180.0;
-    if (!ids.insert(spawn.id).second) d.fail("id", "'" + spawn.id + "' is used twice");
-    std::string link = "sim";
-    d.read("link", link);
-    if (link == "dds") spawn.link = DroneLink::kDds;
-    else if (link != "sim") d.fail("link", "expected sim or dds");
-    if (spawn.link == DroneLink::kDds &&
-        (spawn.id.empty() || spawn.id.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_") != std::string::npos))
-      d.fail("id", "a DDS drone's id names its topics rt/<id>/...: letters, digits and _ only");
-    d.finish();
-    drones.push_back(spawn);
-  }
 }
 
 void read_loop(Section s, LoopConfig& c) {

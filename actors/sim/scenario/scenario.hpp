@@ -6,6 +6,7 @@
 #include "sim/core/drone_dynamics.hpp"
 #include "sim/core/scripted_operator.hpp"
 #include "sim/core/world.hpp"
+#include "sim/scenario/drone_link_profile.hpp"
 #include "team/core/control_loop.hpp"
 
 #include <Eigen/Core>
@@ -17,7 +18,7 @@
 namespace flockxr::sim {
 
 /// How a drone reaches the server: simulated inside it, or over the DDS drone link
-/// (flockxr-dronesim or a real drone publishing rt/<id>/odom and rt/<id>/cloud).
+/// (flockxr-dronesim or a real drone; its profile and names in DroneSpawn::dds).
 enum class DroneLink { kSim, kDds };
 
 /// Where a drone takes off.
@@ -26,6 +27,7 @@ struct DroneSpawn {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< [m]
   double yaw_rad = 0.0;
   DroneLink link = DroneLink::kSim;  ///< `link: sim | dds`
+  DdsDroneLink dds;                  ///< a `link: dds` drone's profile, topics and frames
 };
 
 /// Rates and limits of the closed loop.

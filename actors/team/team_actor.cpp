@@ -92,7 +92,7 @@ caf::behavior team_actor(caf::event_based_actor* self, TeamActorConfig config, c
     }
     const auto& result = s.round.control();
     for (const auto& c : result.commands)
-      self->send(s.drones[c.slot], command_atom::value, sim::DroneCommand{c.command.p, c.command.v, c.command.a});
+      self->send(s.drones[c.slot], command_atom::value, sim::DroneCommand{c.command.p, c.command.v, c.command.a, std::nullopt});
     if (s.session && result.publish) self->send(s.session, frame_atom::value, encode_report(s.round.report()));
   };
 

@@ -91,7 +91,7 @@ RunLog run_mission(const sim::Scenario& sc, Condition condition, unsigned seed) 
     const auto& result = round.control();
     auto report = round.report();
     for (const auto& c : result.commands) {
-      sim::step_drone(drones[c.slot], sim::DroneCommand{c.command.p, c.command.v, c.command.a}, sc.dynamics, dt);
+      sim::step_drone(drones[c.slot], sim::DroneCommand{c.command.p, c.command.v, c.command.a, std::nullopt}, sc.dynamics, dt);
       sim::yaw_toward_velocity(drones[c.slot], dt);  // the camera turns toward the direction of travel
     }
     sim_s += dt;

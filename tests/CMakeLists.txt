@@ -66,7 +66,7 @@ add_test(NAME "net: flockxr-client drives flockxr-server's team to the goal"
                  ${PROJECT_SOURCE_DIR}/docs/experiment/table.csv)
 set_tests_properties("net: flockxr-client drives flockxr-server's team to the goal" PROPERTIES TIMEOUT 150)
 
-add_executable(flockxr_net_core_tests net/frame_queue_test.cpp net/http_routes_test.cpp)
+add_executable(flockxr_net_core_tests net/frame_queue_test.cpp net/http_routes_test.cpp net/web_security_test.cpp)
 target_link_libraries(flockxr_net_core_tests PRIVATE flockxr_net flockxr_doctest_main flockxr::options)
 doctest_discover_tests(flockxr_net_core_tests TEST_PREFIX "net: ")
 

@@ -11,6 +11,10 @@ tls:
   self_signed: true       # or certificate_file / key_file mounted next to this file
   self_signed_names: "localhost,127.0.0.1,server"
 
+web:
+  allowed_origins: []     # pages elsewhere that may open /ws; this server's own origin (the address
+                          # the headset opens, e.g. https://192.168.1.20:8443) and localhost need no entry
+
 dds:
   domain_id: -1           # FLOCKXR_DDS_DOMAIN (entrypoint) overrides
   lost_after_s: 0.5

@@ -18,6 +18,18 @@ limits:                   # per client connection
   rate_limit_per_s: 200   # frames per second a client may send ...
   rate_burst: 400         # ... with this burst; beyond: RateLimited errors
   abuse_limit: 100        # refused frames before the connection is closed
+  hello_timeout_s: 5.0    # [s] an upgraded connection that has not joined by then is closed (Unauthorized)
+  frame_timeout_s: 5.0    # [s] a frame must arrive whole within this of its first bytes (else SlowClient, closed)
+  request_timeout_s: 10.0 # [s] for the TLS handshake and for the HTTP request, header and body
+  max_connections: 256    # WebSocket connections in all; an upgrade beyond gets HTTP 503 (0: no cap)
+  max_connections_per_address: 32  # ... from one remote address (one NAT may hide a classroom)
+  max_request_header_bytes: 8192   # a larger HTTP request header gets 431
+  max_request_body_bytes: 16384    # a larger HTTP request body gets 413
+
+web:
+  root: ""                # the built web client to serve; empty: the build's webxr/dist (--web-root overrides)
+  allowed_origins: []     # pages elsewhere that may open /ws, e.g. ["https://lab.example.org:8443"];
+                          # always allowed: no Origin (programs), this server's own, localhost/127.0.0.1
 
 lease:                    # take_control
   stale_after_s: 2.0      # without a keep-alive for this long the lease is freed and the team holds

@@ -4,6 +4,7 @@
 #include "dds/dds_link.hpp"
 #include "drone/remote_drone_actor.hpp"
 #include "embedded/embedded_session.hpp"
+#include "net/log.hpp"
 #include "net/ws_server.hpp"
 #include "sim/scenario/scenario.hpp"
 
@@ -29,7 +30,7 @@ void on_signal(int) { g_stop = true; }
 int main(int argc, char** argv) {
   using namespace flockxr;
   CLI::App app{"FlockXR server: shared control of simulated drone teams over WebSocket."};
-  std::string config_path, scenario_path = FLOCKXR_DEFAULT_SCENARIO, address, web_root;
+  std::string config_path, scenario_path = FLOCKXR_DEFAULT_SCENARIO, address, web_root, log_level = "info";
   int port = -1, dds_domain = -2;
   double run_for_s = 0.0;
   bool self_signed = false;
@@ -43,7 +44,11 @@ int main(int argc, char** argv) {
   app.add_option("--dds-domain", dds_domain, "DDS domain of the drone link (overrides the configuration)")
       ->check(CLI::Range(0, 232));
   app.add_option("--run-for", run_for_s, "Stop after this many seconds (0: until SIGINT or SIGTERM)");
+  app.add_option("--log-level", log_level, "What goes to stderr: error, warn, info (refusals, closes) or debug (every transport end)")
+      ->check(CLI::IsMember({"error", "warn", "info", "debug"}))
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
+  server::set_log_level(*server::parse_log_level(log_level));
 
   auto loaded = config_path.empty() ? server::default_server_config(scenario_path) : server::load_server_config(config_path);
   if (!loaded.config) {

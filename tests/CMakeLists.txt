@@ -48,7 +48,7 @@ add_test(NAME "actors: an operator drags the embedded team (real scheduler)" COM
 set_tests_properties("actors: an operator drags the embedded team (real scheduler)" PROPERTIES TIMEOUT 60)
 
 # Over real sockets on 127.0.0.1 (each test binds a free port).
-add_executable(flockxr_net_tests net/ws_integration_test.cpp)
+add_executable(flockxr_net_tests net/ws_integration_test.cpp net/hardening_test.cpp net/raw_http.cpp)
 target_compile_definitions(flockxr_net_tests PRIVATE FLOCKXR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(flockxr_net_tests PRIVATE flockxr_embedded flockxr_net flockxr_ws_client flockxr_wire_generated
   flockxr_doctest_main flockxr::options)
@@ -65,6 +65,12 @@ add_test(NAME "net: flockxr-client drives flockxr-server's team to the goal"
                  $<TARGET_FILE:flockxr-client> ${PROJECT_SOURCE_DIR}/deploy/scenarios/paper.yaml
                  ${PROJECT_SOURCE_DIR}/docs/experiment/table.csv)
 set_tests_properties("net: flockxr-client drives flockxr-server's team to the goal" PROPERTIES TIMEOUT 150)
+
+# Defect 2 of issue 11: the server accepts again after its descriptors ran out (about 5 s).
+add_test(NAME "net: flockxr-server accepts again after its descriptors ran out"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/net/descriptor_exhaustion_test.sh $<TARGET_FILE:flockxr-server>
+                 $<TARGET_FILE:flockxr-client> ${PROJECT_SOURCE_DIR}/deploy/scenarios/paper.yaml)
+set_tests_properties("net: flockxr-server accepts again after its descriptors ran out" PROPERTIES TIMEOUT 60)
 
 add_executable(flockxr_net_core_tests net/frame_queue_test.cpp net/http_routes_test.cpp net/web_security_test.cpp)
 target_link_libraries(flockxr_net_core_tests PRIVATE flockxr_net flockxr_doctest_main flockxr::options)

@@ -54,9 +54,20 @@ ServerConfig parse(const YAML::Node& root_node, const std::filesystem::path& fol
     s.read("rate_limit_per_s", out.net.rate_limit_per_s);
     s.read("rate_burst", out.net.rate_burst);
     s.read("abuse_limit", out.net.abuse_limit);
+    s.read("hello_timeout_s", out.net.hello_timeout_s);
+    s.read("frame_timeout_s", out.net.frame_timeout_s);
+    s.read("request_timeout_s", out.net.request_timeout_s);
+    s.read("max_connections", out.net.max_connections);
+    s.read("max_connections_per_address", out.net.max_connections_per_address);
+    s.read("max_request_header_bytes", out.net.max_request_header_bytes);
+    s.read("max_request_body_bytes", out.net.max_request_body_bytes);
     config::require_positive(s, "rate_limit_per_s", out.net.rate_limit_per_s);
     config::require_positive(s, "rate_burst", out.net.rate_burst);
+    config::require_positive(s, "hello_timeout_s", out.net.hello_timeout_s);
+    config::require_positive(s, "frame_timeout_s", out.net.frame_timeout_s);
+    config::require_positive(s, "request_timeout_s", out.net.request_timeout_s);
     if (out.net.max_frame_bytes < 64) s.fail("max_frame_bytes", "must be at least 64");
+    if (out.net.max_request_header_bytes < 1024) s.fail("max_request_header_bytes", "must be at least 1024");
     s.finish();
   }
   {
@@ -79,6 +90,15 @@ ServerConfig parse(const YAML::Node& root_node, const std::filesystem::path& fol
     Section s(root.get("web"), "web");
     std::string web_root;
     s.read("root", web_root);
+    if (const auto origins = s.get("allowed_origins")) {
+      if (!origins.IsSequence()) s.fail("allowed_origins", "expected a list of origins");
+      for (const auto& item : origins) {
+        const std::string origin = item.IsScalar() ? item.as<std::string>() : "";
+        if (!origin.starts_with("http://") && !origin.starts_with("https://"))
+          s.fail("allowed_origins", "'" + origin + "' is not an origin (http[s]://host[:port])");
+        out.net.allowed_origins.push_back(origin);
+      }
+    }
     if (!web_root.empty()) out.net.web_root = std::filesystem::path(web_root).is_relative() ? folder / web_root : std::filesystem::path(web_root);
     s.finish();
   }

@@ -10,6 +10,7 @@
 #include <memory>
 #include <string>
 #include <variant>
+#include <vector>
 
 namespace flockxr::server {
 
@@ -22,6 +23,14 @@ struct NetConfig {
   double rate_limit_per_s = 200.0;                ///< client frames per second (token bucket) ...
   double rate_burst = 400.0;                      ///< ... and the burst it allows
   std::size_t abuse_limit = 100;                  ///< refusals before the connection is closed
+  double hello_timeout_s = 5.0;                   ///< [s] after the upgrade: closed unless joined by then
+  double frame_timeout_s = 5.0;                   ///< [s] a frame (message) must arrive whole within this of its first bytes
+  double request_timeout_s = 10.0;                ///< [s] for the TLS handshake and the HTTP request (header and body)
+  std::size_t max_connections = 256;              ///< WebSocket connections in all; more get 503 (0: no cap)
+  std::size_t max_connections_per_address = 32;   ///< ... from one remote address (0: no cap)
+  std::size_t max_request_header_bytes = 8192;    ///< a larger HTTP request header gets 431
+  std::size_t max_request_body_bytes = 16384;     ///< a larger HTTP request body gets 413
+  std::vector<std::string> allowed_origins;       ///< Origins besides the server's own and localhost that may open /ws
   TlsConfig tls;                                  ///< https and wss instead of http and ws
   std::filesystem::path web_root;                 ///< the built web client (webxr/dist); empty: a status page
 };
@@ -31,7 +40,9 @@ struct NetConfig {
 /// GET /ws upgraded to the binary flatbuffers protocol. One io thread serialises all network
 /// work; each connection has a connection actor that talks to the session actor. Every
 /// refused frame gets an Error frame with its reason; a client that keeps abusing, or whose
-/// send queue stalls past max_queue_bytes, is closed with the reason.
+/// send queue stalls past max_queue_bytes, is closed with the reason. Refused before the upgrade:
+/// a foreign Origin (403), the connection caps (503), oversized requests (431, 413). Deadlines:
+/// the request, the hello, every frame. Transport errors are logged (net/log.hpp).
 class WsServer {
  public:
   /// `sessions`: the session actors by name; a client names one in its Hello.

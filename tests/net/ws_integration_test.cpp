@@ -1,9 +1,7 @@
 // Integration tests over real sockets on 127.0.0.1 (a free port each): the embedded paper
 // session behind the WebSocket server, driven by the blocking protocol client.
-#include "embedded/embedded_session.hpp"
-#include "net/ws_server.hpp"
-#include "sim/scenario/scenario.hpp"
 #include "protocol/codec.hpp"
+#include "server_stack.hpp"
 #include "ws_client.hpp"
 
 #include "flockxr_generated.h"
@@ -20,32 +18,7 @@ using namespace std::chrono_literals;
 
 namespace {
 
-/// A server with its actors for one test; stopped and joined at the end.
-struct Stack {
-  caf::actor_system_config cfg;
-  caf::actor_system system{cfg};
-  server::EmbeddedSession actors;
-  std::unique_ptr<server::WsServer> web;
-  unsigned short port = 0;
-
-  explicit Stack(server::NetConfig net = {}) {
-    const auto loaded = sim::load_scenario(FLOCKXR_SOURCE_DIR "/deploy/scenarios/paper.yaml");
-    REQUIRE(loaded.scenario.has_value());
-    actors::SessionConfig session;
-    session.name = "paper";
-    session.tokens[session::Role::kOperator] = "op";
-    actors = server::spawn_embedded_session(system, *loaded.scenario, session);
-    net.port = 0;
-    web = std::make_unique<server::WsServer>(system, std::map<std::string, caf::actor>{{"paper", actors.session}}, net);
-    const auto started = web->start();
-    REQUIRE(std::holds_alternative<unsigned short>(started));
-    port = std::get<unsigned short>(started);
-  }
-  ~Stack() {
-    web->stop("test over");
-    server::stop(actors);
-  }
-};
+using Stack = test::ServerStack;
 
 /// Reads frames until one of `type` arrives (or `timeout` passes).
 const fb::Envelope* await(client::WsClient& c, fb::Message type, std::vector<std::uint8_t>& keep,
@@ -296,7 +269,7 @@ TEST_CASE("wss with a self-signed certificate made at start") {
   CHECK(await(c, fb::Message::TeamState, buf) != nullptr);
 }
 
-TEST_CASE("health, status page and unknown paths over HTTP; shutdown tells clients why") {
+TEST_CASE("health, status page and unknown paths over HTTP, and shutdown tells clients why") {
   Stack stack;
   client::WsClient c;
   REQUIRE(c.connect("127.0.0.1", stack.port) == "");

@@ -33,7 +33,7 @@ TEST_CASE("the shipped server configuration loads with its session, limits and g
   CHECK(c.sessions[0].session.lease_stale_after_s == 2.0);
 }
 
-TEST_CASE("server configuration errors name the key; tokens come from the environment") {
+TEST_CASE("server configuration errors name the key, and tokens come from the environment") {
   auto r = server::load_server_config(write_config("listen: {port: 70000}\nsessions: [{name: a, scenario: PAPER}]\n"));
   CHECK(r.error.find("listen.port: must be 0 .. 65535") != std::string::npos);
   r = server::load_server_config(write_config("sessions: [{name: a, scenario: nowhere.yaml}]\n"));
@@ -53,7 +53,7 @@ TEST_CASE("server configuration errors name the key; tokens come from the enviro
   std::filesystem::remove(std::filesystem::temp_directory_path() / "flockxr_server_config_test.yaml");
 }
 
-TEST_CASE("the dds section sets the drone link's limits; a DDS drone in two sessions is refused") {
+TEST_CASE("the dds section sets the drone link's limits, and a DDS drone in two sessions is refused") {
   const std::string mixed = FLOCKXR_SOURCE_DIR "/deploy/scenarios/mixed.yaml";
   auto r = server::load_server_config(write_config("dds: {domain_id: 7, lost_after_s: 0.3, max_cloud_points: 5000}\n"
                                                    "sessions: [{name: a, scenario: " + mixed + "}]\n"));
@@ -68,5 +68,28 @@ TEST_CASE("the dds section sets the drone link's limits; a DDS drone in two sess
   r = server::load_server_config(
       write_config("sessions: [{name: a, scenario: " + mixed + "}, {name: b, scenario: " + mixed + "}]\n"));
   CHECK(r.error.find("the DDS drone 'drone0' is in another session too") != std::string::npos);
+  std::filesystem::remove(std::filesystem::temp_directory_path() / "flockxr_server_config_test.yaml");
+}
+
+TEST_CASE("the transport's deadlines, caps and allowed origins come from limits and web") {
+  auto r = server::load_server_config(write_config(
+      "limits: {hello_timeout_s: 2.5, frame_timeout_s: 3, request_timeout_s: 4, max_connections: 10,\n"
+      "         max_connections_per_address: 3, max_request_header_bytes: 4096, max_request_body_bytes: 100}\n"
+      "web: {allowed_origins: ['https://lab.example.org:8443']}\n"
+      "sessions: [{name: a, scenario: PAPER}]\n"));
+  REQUIRE_MESSAGE(r.config.has_value(), r.error);
+  const auto& n = r.config->net;
+  CHECK(n.hello_timeout_s == 2.5);
+  CHECK(n.frame_timeout_s == 3.0);
+  CHECK(n.request_timeout_s == 4.0);
+  CHECK(n.max_connections == 10);
+  CHECK(n.max_connections_per_address == 3);
+  CHECK(n.max_request_header_bytes == 4096);
+  CHECK(n.max_request_body_bytes == 100);
+  CHECK(n.allowed_origins == std::vector<std::string>{"https://lab.example.org:8443"});
+  r = server::load_server_config(write_config("web: {allowed_origins: [lab.example.org]}\nsessions: [{name: a, scenario: PAPER}]\n"));
+  CHECK(r.error.find("web.allowed_origins: 'lab.example.org' is not an origin") != std::string::npos);
+  r = server::load_server_config(write_config("limits: {hello_timeout_s: 0}\nsessions: [{name: a, scenario: PAPER}]\n"));
+  CHECK(r.error.find("limits.hello_timeout_s: must be > 0") != std::string::npos);
   std::filesystem::remove(std::filesystem::temp_directory_path() / "flockxr_server_config_test.yaml");
 }

@@ -1,0 +1,43 @@
+#pragma once
+// The embedded paper session behind the WebSocket server on a free port of 127.0.0.1, for the
+// tests over real sockets; stopped and joined at the end of the test.
+
+#include "embedded/embedded_session.hpp"
+#include "net/ws_server.hpp"
+#include "sim/scenario/scenario.hpp"
+
+#include <doctest/doctest.h>
+
+#include <memory>
+#include <variant>
+
+namespace flockxr::test {
+
+struct ServerStack {
+  caf::actor_system_config cfg;
+  caf::actor_system system{cfg};
+  server::EmbeddedSession actors;
+  std::unique_ptr<server::WsServer> web;
+  unsigned short port = 0;
+
+  /// The operator's token is "op"; `net.port` is ignored (a free port is picked).
+  explicit ServerStack(server::NetConfig net = {}) {
+    const auto loaded = sim::load_scenario(FLOCKXR_SOURCE_DIR "/deploy/scenarios/paper.yaml");
+    REQUIRE(loaded.scenario.has_value());
+    actors::SessionConfig session;
+    session.name = "paper";
+    session.tokens[session::Role::kOperator] = "op";
+    actors = server::spawn_embedded_session(system, *loaded.scenario, session);
+    net.port = 0;
+    web = std::make_unique<server::WsServer>(system, std::map<std::string, caf::actor>{{"paper", actors.session}}, net);
+    const auto started = web->start();
+    REQUIRE(std::holds_alternative<unsigned short>(started));
+    port = std::get<unsigned short>(started);
+  }
+  ~ServerStack() {
+    web->stop("test over");
+    server::stop(actors);
+  }
+};
+
+}  // namespace flockxr::test

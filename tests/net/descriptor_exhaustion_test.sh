@@ -2,7 +2,8 @@
 # Defect 2 of issue 11: after the descriptors ran out once, the server never accepted again.
 # flockxr-server runs under `prlimit --nofile=128`; 150 WebSocket upgrades that never send a
 # hello exhaust its descriptors (accept fails with EMFILE, logged); once they are closed, a new
-# client must be accepted and served: /healthz answers and flockxr-client joins.
+# client must be accepted and served: /healthz answers and flockxr-client joins. Also: the
+# --log-level flag (warn here: the accept errors show, info lines do not).
 set -euo pipefail
 server="$1"; client="$2"; scenario="$3"
 source "$(dirname "$0")/../support/processes.sh"
@@ -14,7 +15,8 @@ real_server="$server"
 server="$work/limited-server"
 printf '#!/bin/sh\nexec prlimit --nofile=128:128 "%s" "$@"\n' "$real_server" > "$server"
 chmod +x "$server"
-start_server --config "$work/server.yaml" --run-for 120
+if "$real_server" --log-level verbose --run-for 1 > /dev/null 2>&1; then echo "--log-level verbose was accepted"; exit 1; fi
+start_server --config "$work/server.yaml" --run-for 120 --log-level warn  # accept errors are warnings
 
 request=$'GET /ws HTTP/1.1\r\nHost: 127.0.0.1\r\nUpgrade: websocket\r\nConnection: Upgrade\r\nSec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Version: 13\r\n\r\n'
 fds=()
@@ -41,4 +43,5 @@ done
 grep -q "joined" "$work/client.log" || { echo "flockxr-client did not join"; cat "$work/client.log"; exit 1; }
 grep -q "accept: Too many open files; accepting again in 100 ms" "$work/server.log" || {
   echo "the accept error was not logged"; cat "$work/server.log"; exit 1; }
+if grep -q ": info: " "$work/server.log"; then echo "--log-level warn wrote info lines"; cat "$work/server.log"; exit 1; fi
 echo "descriptor exhaustion: accepts again after EMFILE ($(grep -c 'accept: Too many open files' "$work/server.log") accept errors logged)"

@@ -31,10 +31,17 @@ for _ in $(seq 1 100); do [ "$(open_fds)" -ge 127 ] && break; sleep 0.1; done
 sleep 0.5  # a few accepts fail meanwhile
 for fd in "${fds[@]}"; do exec {fd}>&-; done
 
-# Served again: health, and a WebSocket client that joins and gets the team's state.
+# Served again: health, and a WebSocket client that joins.
+healthz() {  # the body of GET /healthz, within 2 s
+  local h
+  exec {h}<>"/dev/tcp/127.0.0.1/$port" || return 1
+  printf 'GET /healthz HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n' >&"$h"
+  timeout 2 cat <&"$h" | tail -1 | tr -d '\r'
+  exec {h}>&-
+}
 healthy=""
-for _ in $(seq 1 50); do
-  healthy=$(curl -s --max-time 2 "http://127.0.0.1:$port/healthz" || true)
+for _ in $(seq 1 10); do
+  healthy=$(healthz || true)
   [ "$healthy" = "ok" ] && break
   sleep 0.1
 done

@@ -177,3 +177,21 @@ TEST_CASE("an oversized request header gets 431 and an oversized body 413, not a
   CHECK(test::status_of(body.received()) == 413);
   CHECK(body.received().find("the request body is over 16384 bytes") != std::string::npos);
 }
+
+TEST_CASE("a request header that never ends is cut off after request_timeout_s") {
+  server::NetConfig net;
+  net.request_timeout_s = 1.0;  // 10 s by default
+  test::ServerStack stack(net);
+  RawSocket s(stack.port);
+  const auto start = Clock::now();
+  REQUIRE(s.send("GET /healthz HTTP/1.1\r\nHost: 127.0.0.1\r\nX-Slow: "));
+  for (int i = 0; i < 30 && !s.eof(); ++i) {
+    s.send("a");
+    s.poll(100ms);
+  }
+  const double closed_s = seconds_since(start);
+  MESSAGE("a dribbled request header was cut off after " << closed_s << " s");
+  CHECK(s.eof());
+  CHECK(closed_s >= 1.0);
+  CHECK(closed_s <= 2.5);
+}

@@ -21,8 +21,9 @@ limits:                   # per client connection
   hello_timeout_s: 5.0    # [s] an upgraded connection that has not joined by then is closed (Unauthorized)
   frame_timeout_s: 5.0    # [s] a frame must arrive whole within this of its first bytes (else SlowClient, closed)
   request_timeout_s: 10.0 # [s] for the TLS handshake and for the HTTP request, header and body
-  max_connections: 256    # WebSocket connections in all; an upgrade beyond gets HTTP 503 (0: no cap)
-  max_connections_per_address: 32  # ... from one remote address (one NAT may hide a classroom)
+  max_connections: 512    # WebSocket connections in all; an upgrade beyond gets HTTP 503 (0: no cap)
+  max_connections_per_address: 128 # ... from one remote address: one NAT may hide a classroom, and load
+                                   # tests run on loopback; lower it where every client has its own
   max_request_header_bytes: 8192   # a larger HTTP request header gets 431
   max_request_body_bytes: 16384    # a larger HTTP request body gets 413
 

@@ -26,8 +26,8 @@ struct NetConfig {
   double hello_timeout_s = 5.0;                   ///< [s] after the upgrade: closed unless joined by then
   double frame_timeout_s = 5.0;                   ///< [s] a frame (message) must arrive whole within this of its first bytes
   double request_timeout_s = 10.0;                ///< [s] for the TLS handshake and the HTTP request (header and body)
-  std::size_t max_connections = 256;              ///< WebSocket connections in all; more get 503 (0: no cap)
-  std::size_t max_connections_per_address = 32;   ///< ... from one remote address (0: no cap)
+  std::size_t max_connections = 512;              ///< WebSocket connections in all; more get 503 (0: no cap)
+  std::size_t max_connections_per_address = 128;  ///< ... from one remote address (0: no cap)
   std::size_t max_request_header_bytes = 8192;    ///< a larger HTTP request header gets 431
   std::size_t max_request_body_bytes = 16384;     ///< a larger HTTP request body gets 413
   std::vector<std::string> allowed_origins;       ///< Origins besides the server's own and localhost that may open /ws

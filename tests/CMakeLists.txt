@@ -182,3 +182,8 @@ endif()
 add_executable(flockxr_client_tests clients/run_recorder_test.cpp)
 target_link_libraries(flockxr_client_tests PRIVATE flockxr_run_recorder flockxr_doctest_main flockxr::options)
 doctest_discover_tests(flockxr_client_tests TEST_PREFIX "client: ")
+
+# doctest_discover_tests splits a test name at ';' into fragments that match no test and pass:
+# such a test would never run.
+add_test(NAME "lint: no doctest test name holds a semicolon (ctest would run nothing for it)"
+         COMMAND sh -c "! grep -rnE 'TEST_CASE\\(\"[^\"]*;' '${CMAKE_CURRENT_SOURCE_DIR}'")

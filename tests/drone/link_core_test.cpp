@@ -61,7 +61,7 @@ TEST_CASE("odometry with NaN, a bad quaternion or an absurd position is refused 
   CHECK(drone::decode_odometry(o, {}).refusal == Refusal::kNonFinite);
 }
 
-TEST_CASE("an xyz float32 cloud decodes; non-finite points are dropped and counted") {
+TEST_CASE("an xyz float32 cloud decodes, and non-finite points are dropped and counted") {
   std::vector<Eigen::Vector3f> pts{{1.f, 2.f, 3.f}, {std::nanf(""), 0.f, 0.f}, {-1.f, 0.5f, 2.f}};
   const auto data = drone::encode_cloud_data(pts);
   const auto fields = drone::xyz_fields();
@@ -133,7 +133,7 @@ TEST_CASE("malformed clouds are refused: sizes, layout, endianness, too many poi
   }
 }
 
-TEST_CASE("a command takes the first point's transform, velocity and acceleration; empty or NaN is refused") {
+TEST_CASE("a command takes the first point's transform, velocity and acceleration, and empty or NaN is refused") {
   drone::CommandView c;
   c.points = 1;
   c.transforms = 1;

@@ -116,7 +116,7 @@ TEST_CASE("a wall across the straight line forces a detour that keeps the robot 
   else CHECK_FALSE(careful.reason.empty());
 }
 
-TEST_CASE("the user's pull bends the plan toward its side; no pull leaves the plain plan") {
+TEST_CASE("the user's pull bends the plan toward its side, and no pull leaves the plain plan") {
   const sim::World world({sim::Box{Vector3d(1.5, -0.6, 0), Vector3d(1.8, 0.6, 4)}}, {}, true);
   map::OccupancyMap map;
   test::scan_around(map, world, Vector3d(0, 0, 1));

@@ -63,7 +63,7 @@ TEST_CASE("a takeover request is shown to the holder, who may grant or deny it")
   CHECK(lease.check_command(2, handed.epoch, 1.0).ok());
 }
 
-TEST_CASE("an admin may force a take; an operator may not") {
+TEST_CASE("an admin may force a take, and an operator may not") {
   ControlLease lease;
   lease.acquire(1, Role::kOperator, 0.0);
   CHECK(lease.force_take(2, Role::kOperator, 0.1).error == LeaseError::kNotAdmin);

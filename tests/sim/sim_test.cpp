@@ -128,7 +128,7 @@ TEST_CASE("the paper's scenario file loads with its parameters") {
   CHECK_FALSE(s.operator_script.steps.empty());
 }
 
-TEST_CASE("a drone's link is sim by default or dds; a DDS drone's id must name topics") {
+TEST_CASE("a drone's link is sim by default or dds, and a DDS drone's id must name topics") {
   auto r = parse_scenario("goal: [1, 2, 3]\ndrones: [{id: a, position: [0, 0, 1]}, {id: b, position: [1, 0, 1], link: dds}]\n");
   REQUIRE_MESSAGE(r.scenario.has_value(), r.error);
   CHECK(r.scenario->drones[0].link == DroneLink::kSim);

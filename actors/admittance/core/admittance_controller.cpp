@@ -19,7 +19,7 @@ const AdmittanceConfig& checked(const AdmittanceConfig& c) {
   auto positive = [](double x) { return std::isfinite(x) && x > 0.0; };
   if (!positive(c.mass_kg) || !positive(c.stiffness_n_per_m) || !positive(c.damping_min_n_s_per_m) ||
       !positive(c.damping_max_n_s_per_m) || c.damping_max_n_s_per_m < c.damping_min_n_s_per_m ||
-      !positive(c.max_speed_mps) || !positive(c.max_offset_m))
+      !positive(c.max_speed_mps) || !positive(c.max_accel_mps2) || !positive(c.max_offset_m))
     throw std::invalid_argument("admittance: mass, stiffness, damping (min <= max) and limits must be > 0");
   return c;
 }
@@ -63,13 +63,9 @@ const AdmittanceState& AdmittanceController::step(const Eigen::Vector3d& p_r, co
   Eigen::Vector3d offset = state_.offset + dt * rate;
   if (offset.norm() > config_.max_offset_m) offset *= config_.max_offset_m / offset.norm();
 
-  Eigen::Vector3d p_c = p_r + offset;
-  Eigen::Vector3d v_c = (p_c - state_.p_c) / dt;
-  if (v_c.norm() > config_.max_speed_mps) {
-    v_c *= config_.max_speed_mps / v_c.norm();
-    p_c = state_.p_c + v_c * dt;
-    offset = p_c - p_r;
-  }
+  const Eigen::Vector3d v_c = limited_velocity((p_r + offset - state_.p_c) / dt, dt);
+  const Eigen::Vector3d p_c = state_.p_c + v_c * dt;
+  offset = p_c - p_r;
   state_.offset_rate = (offset - state_.offset) / dt;
   state_.offset = offset;
   state_.p_c = p_c;
@@ -77,6 +73,26 @@ const AdmittanceState& AdmittanceController::step(const Eigen::Vector3d& p_r, co
   state_.damping = D;
   p_r_ = p_r;
   return state_;
+}
+
+const AdmittanceState& AdmittanceController::hold(double dt) {
+  if (!(dt > 0.0) || !std::isfinite(dt)) return state_;
+  state_.v_c = limited_velocity(Eigen::Vector3d::Zero(), dt);
+  state_.p_c += state_.v_c * dt;
+  state_.offset = state_.p_c - p_r_;
+  state_.offset_rate = state_.v_c;
+  state_.damping = config_.damping_min_n_s_per_m;
+  return state_;
+}
+
+Eigen::Vector3d AdmittanceController::limited_velocity(const Eigen::Vector3d& wanted, double dt) const {
+  Eigen::Vector3d change = wanted - state_.v_c;
+  const double max_change = config_.max_accel_mps2 * dt;
+  if (change.norm() > max_change) change *= max_change / change.norm();
+  Eigen::Vector3d v = state_.v_c + change;
+  // The current speed is within the limit, so scaling back keeps the change within it too.
+  if (v.norm() > config_.max_speed_mps) v *= config_.max_speed_mps / v.norm();
+  return v;
 }
 
 }  // namespace flockxr::admittance

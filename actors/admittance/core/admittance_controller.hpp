@@ -31,6 +31,10 @@ struct AdmittanceConfig {
   double damping_max_n_s_per_m = 16.0;
   /// Speed limit of the migration point [m/s], > 0.
   double max_speed_mps = 1.0;
+  /// Acceleration limit of the migration point [m/s^2], > 0: p_c is the team law's tracking
+  /// target (with its velocity as feed-forward), so it must never jump in speed; keep it below
+  /// the team's own limit to leave the formation room.
+  double max_accel_mps2 = 1.0;
   /// Largest distance of p_c from p_r [m], > 0 (a bound on what the pull can do).
   double max_offset_m = 2.5;
 };
@@ -51,7 +55,11 @@ struct AdmittanceState {
 /// Discretisation: backward (implicit) Euler of the linear system per step, i.e.
 ///   (M + dt D + dt^2 K) e'_{n+1} = M e'_n + dt (F - K e_n),  e_{n+1} = e_n + dt e'_{n+1},
 /// unconditionally stable for any M, D, K > 0 and any step, so 50 Hz and 200 Hz loops (and a
-/// late tick) behave alike. Then p_c's speed and offset are saturated.
+/// late tick) behave alike. Then p_c's offset, acceleration and speed are saturated.
+///
+/// Without an operator (control released or lost) the controller holds: hold() brings p_c to
+/// rest within the acceleration limit and keeps it there, whatever the reference does; eq. 4
+/// does not run, so its spring cannot pull the team back toward p_r.
 class AdmittanceController {
  public:
   /// Throws std::invalid_argument on a non-positive mass, stiffness, damping or limit.
@@ -70,11 +78,18 @@ class AdmittanceController {
   const AdmittanceState& step(const Eigen::Vector3d& p_r, const Eigen::Vector3d& path_direction,
                               const Eigen::Vector3d& user_force_n, const Eigen::Vector3d& repulsion_n, double dt_s);
 
+  /// One step of `dt_s` [s] without an operator: p_c decelerates to rest at the acceleration
+  /// limit, then stays where it is. Call rebase() with the reference before step() resumes.
+  const AdmittanceState& hold(double dt_s);
+
   const AdmittanceState& state() const { return state_; }
   const AdmittanceConfig& config() const { return config_; }
 
  private:
   double damping_for(const Eigen::Vector3d& path_direction, const Eigen::Vector3d& user_force_n) const;
+  /// The velocity [m/s] closest to `wanted` within the speed limit and reachable from the
+  /// current one in `dt_s` within the acceleration limit.
+  Eigen::Vector3d limited_velocity(const Eigen::Vector3d& wanted, double dt_s) const;
 
   AdmittanceConfig config_;
   AdmittanceState state_;

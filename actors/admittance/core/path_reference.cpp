@@ -42,6 +42,26 @@ Eigen::Vector3d PathReference::update(const Eigen::Vector3d& p_bar) {
   return p_r_;
 }
 
+void PathReference::advance_to(const Eigen::Vector3d& p) {
+  if (path_.empty()) {
+    p_r_ = p;
+    return;
+  }
+  s_ = project(p, s_, std::min(s_ + lookahead_s_, path_.duration_s()));
+  p_r_ = path_.at(s_).p;
+}
+
+std::optional<PlanPoint> PathReference::nearest_ahead(const Eigen::Vector3d& p) const {
+  if (path_.empty()) return std::nullopt;
+  PlanPoint out;
+  out.s = project(p, s_, std::min(s_ + lookahead_s_, path_.duration_s()));
+  out.p = path_.at(out.s).p;
+  out.tangent = tangent_at(out.s);
+  out.distance_m = (p - out.p).norm();
+  out.at_end = out.s >= path_.duration_s() - 1e-9;
+  return out;
+}
+
 std::optional<Eigen::Vector3d> PathReference::point_ahead(double distance_m) const {
   if (path_.empty()) return std::nullopt;
   for (double s = s_; s < path_.duration_s(); s += step_s_) {
@@ -51,13 +71,16 @@ std::optional<Eigen::Vector3d> PathReference::point_ahead(double distance_m) con
   return path_.at(path_.duration_s()).p;
 }
 
-Eigen::Vector3d PathReference::direction() const {
+Eigen::Vector3d PathReference::tangent_at(double s) const {
   if (path_.empty()) return Eigen::Vector3d::Zero();
-  const Eigen::Vector3d v = path_.at(s_).v;
-  if (v.norm() > 1e-6) return v.normalized();
-  // At rest (start or end of a primitive from zero speed): the chord ahead.
-  const Eigen::Vector3d ahead = path_.at(std::min(s_ + 0.5, path_.duration_s())).p - p_r_;
-  return ahead.norm() > 1e-6 ? Eigen::Vector3d(ahead.normalized()) : Eigen::Vector3d::Zero();
+  const planner::State here = path_.at(s);
+  if (here.v.norm() >= kSlowMps) return here.v.normalized();
+  for (double t = s + step_s_; t < path_.duration_s() + step_s_; t += step_s_) {
+    const Eigen::Vector3d chord = path_.at(std::min(t, path_.duration_s())).p - here.p;
+    if (chord.norm() >= kChordM) return chord.normalized();
+  }
+  const Eigen::Vector3d chord = path_.at(path_.duration_s()).p - here.p;
+  return chord.norm() > 1e-6 ? Eigen::Vector3d(chord.normalized()) : Eigen::Vector3d::Zero();
 }
 
 }  // namespace flockxr::admittance

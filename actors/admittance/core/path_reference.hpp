@@ -8,6 +8,15 @@
 
 namespace flockxr::admittance {
 
+/// The point of a plan nearest to a given point, with the plan's direction there.
+struct PlanPoint {
+  double s = 0.0;                                    ///< plan time [s]
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();       ///< the plan's position [m]
+  Eigen::Vector3d tangent = Eigen::Vector3d::Zero(); ///< unit direction of travel (zero where unknown)
+  double distance_m = 0.0;                           ///< from the given point to p [m]
+  bool at_end = false;                               ///< p is the plan's end: nothing lies ahead
+};
+
 /// The reference p_r of the admittance controller: the barycentre projected onto the
 /// planned path, advancing along it (never backwards, so a team that lags or overshoots
 /// sideways does not pull the reference back). A new plan starts where the team is: the
@@ -24,10 +33,21 @@ class PathReference {
   /// Advances the projection of `p_bar` [m]; returns p_r [m]. Without a path, p_r = p_bar.
   Eigen::Vector3d update(const Eigen::Vector3d& p_bar);
 
+  /// Moves p_r forward (never back) to the projection of `p` [m] within the look-ahead, e.g.
+  /// to the migration point where the team was held, so that resuming does not spring it back.
+  /// Without a path, p_r = p.
+  void advance_to(const Eigen::Vector3d& p);
+
+  /// The plan's point nearest to `p` [m] from p_r on, within the look-ahead; none without a
+  /// path.
+  std::optional<PlanPoint> nearest_ahead(const Eigen::Vector3d& p) const;
+
   /// p_r [m] (the last update's).
   const Eigen::Vector3d& position() const { return p_r_; }
-  /// Unit direction of the plan at p_r (zero without a path or where the plan is at rest).
-  Eigen::Vector3d direction() const;
+  /// Unit direction of the plan at p_r: its velocity's, or where the plan moves slower than
+  /// kSlowMps (a start or end at rest, where the velocity's direction is noise), the chord to
+  /// the first point kChordM ahead. Zero without a path or at an end at rest.
+  Eigen::Vector3d direction() const { return tangent_at(s_); }
   /// The first point of the plan at least `distance_m` [m] from p_r (straight line), or the
   /// plan's end; none without a plan.
   std::optional<Eigen::Vector3d> point_ahead(double distance_m) const;
@@ -39,7 +59,11 @@ class PathReference {
   bool at_end() const { return has_path() && s_ >= path_.duration_s() - 1e-9; }
 
  private:
+  static constexpr double kSlowMps = 0.05;
+  static constexpr double kChordM = 0.3;
+
   double project(const Eigen::Vector3d& p, double from_s, double to_s) const;
+  Eigen::Vector3d tangent_at(double s) const;
 
   double lookahead_s_;
   double step_s_;

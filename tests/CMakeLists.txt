@@ -14,7 +14,8 @@ add_executable(flockxr_planner_tests planner/primitive_test.cpp planner/heuristi
 target_link_libraries(flockxr_planner_tests PRIVATE flockxr::planner flockxr_test_support flockxr_doctest_main flockxr::options)
 doctest_discover_tests(flockxr_planner_tests TEST_PREFIX "planner: ")
 
-add_executable(flockxr_control_tests admittance/admittance_test.cpp team/team_test.cpp team/control_round_test.cpp)
+add_executable(flockxr_control_tests admittance/admittance_test.cpp team/team_test.cpp team/control_round_test.cpp
+  team/control_loop_test.cpp)
 target_link_libraries(flockxr_control_tests PRIVATE flockxr::admittance flockxr::team flockxr_doctest_main flockxr::options)
 doctest_discover_tests(flockxr_control_tests TEST_PREFIX "control: ")
 

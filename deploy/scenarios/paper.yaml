@@ -50,7 +50,8 @@ planner:                         # Section IV-B
   rho_usr: 35.0                  # 0 switches J_usr off (the baseline)
   tau_s: 0.8
   goal_tolerance_m: 0.5
-  robot_radius_m: 0.5            # the barycentre keeps this clear: room for the team around it
+  robot_radius_m: 0.5            # the barycentre keeps this clear: room for the team around it;
+                                 # along a plan eq. 3 does not hold p_c back within this of it
   z_min_m: 0.6                   # an altitude band the drones' cameras observe
   z_max_m: 1.4
   unknown_is_free: true
@@ -62,7 +63,8 @@ admittance:                      # eq. 4; p_c = p_r + e, M e'' + D e' + K e = F_
   stiffness_n_per_m: 8.0
   damping_min_n_s_per_m: 6.0     # along the plan ...
   damping_max_n_s_per_m: 40.0    # ... and when pulled across or back (the predecessor used 1 .. 50)
-  max_speed_mps: 0.6
+  max_speed_mps: 0.6             # p_c's speed: the plans' v_max
+  max_accel_mps2: 1.0            # p_c's acceleration, below the team's 1.5 (room for the formation)
   max_offset_m: 1.0             # the pull moves p_c at most this far off the plan
 
 user_force:                      # F_usr = Kp (p_u - p_bar) + Kd (v_u - v_bar), a pull toward the marker

@@ -275,7 +275,7 @@ TEST_CASE("along a plan through a gap, eq. 3 no longer holds the migration point
   CHECK(repulsion_across_plan(raw, ref.nearest_ahead(mouth), 0.0).isApprox(raw));
 }
 
-TEST_CASE("the plan's direction is its chord where it starts at rest, and p_r can be advanced to a held point") {
+TEST_CASE("the plan's direction is its chord where it starts at rest, and p_r can be re-anchored at a held point") {
   using flockxr::planner::ControlOrder;
   using flockxr::planner::Primitive;
   using flockxr::planner::Trajectory;
@@ -290,8 +290,10 @@ TEST_CASE("the plan's direction is its chord where it starts at rest, and p_r ca
   CHECK(nearest->p.y() == doctest::Approx(0.45).epsilon(0.01));
   CHECK(nearest->distance_m == doctest::Approx(0.4).epsilon(0.01));
   CHECK(!nearest->at_end);
-  ref.advance_to(Vector3d(0.4, 0.45, 1));
+  ref.reanchor(Vector3d(0.4, 0.45, 1));
   CHECK(ref.position().y() == doctest::Approx(0.45).epsilon(0.01));
-  ref.advance_to(Vector3d(0.0, 0.1, 1));  // never back
+  ref.update(Vector3d(0.0, 0.1, 1));  // following the team, p_r never moves back ...
   CHECK(ref.position().y() == doctest::Approx(0.45).epsilon(0.01));
+  ref.reanchor(Vector3d(0.0, 0.1, 1));  // ... re-anchored, it does
+  CHECK(ref.position().y() == doctest::Approx(0.1).epsilon(0.01));
 }

@@ -42,12 +42,12 @@ Eigen::Vector3d PathReference::update(const Eigen::Vector3d& p_bar) {
   return p_r_;
 }
 
-void PathReference::advance_to(const Eigen::Vector3d& p) {
+void PathReference::reanchor(const Eigen::Vector3d& p) {
   if (path_.empty()) {
     p_r_ = p;
     return;
   }
-  s_ = project(p, s_, std::min(s_ + lookahead_s_, path_.duration_s()));
+  s_ = project(p, std::max(0.0, s_ - lookahead_s_), std::min(s_ + lookahead_s_, path_.duration_s()));
   p_r_ = path_.at(s_).p;
 }
 

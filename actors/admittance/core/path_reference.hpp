@@ -33,10 +33,11 @@ class PathReference {
   /// Advances the projection of `p_bar` [m]; returns p_r [m]. Without a path, p_r = p_bar.
   Eigen::Vector3d update(const Eigen::Vector3d& p_bar);
 
-  /// Moves p_r forward (never back) to the projection of `p` [m] within the look-ahead, e.g.
-  /// to the migration point where the team was held, so that resuming does not spring it back.
-  /// Without a path, p_r = p.
-  void advance_to(const Eigen::Vector3d& p);
+  /// Re-anchors p_r at the projection of `p` [m], the one case where p_r may move back: within
+  /// the look-ahead on either side of the current p_r. For resuming at the migration point
+  /// where the team was held (a team that braked past it moved p_r ahead), so that eq. 4's
+  /// spring does not set the held team moving. Without a path, p_r = p.
+  void reanchor(const Eigen::Vector3d& p);
 
   /// The plan's point nearest to `p` [m] from p_r on, within the look-ahead; none without a
   /// path.

@@ -154,8 +154,10 @@ void read_control(Section& root, team::ControlLoopConfig& c) {
     s.read("damping_min_n_s_per_m", a.damping_min_n_s_per_m);
     s.read("damping_max_n_s_per_m", a.damping_max_n_s_per_m);
     s.read("max_speed_mps", a.max_speed_mps);
+    s.read("max_accel_mps2", a.max_accel_mps2);
     s.read("max_offset_m", a.max_offset_m);
-    for (double v : {a.mass_kg, a.stiffness_n_per_m, a.damping_min_n_s_per_m, a.max_speed_mps, a.max_offset_m})
+    for (double v : {a.mass_kg, a.stiffness_n_per_m, a.damping_min_n_s_per_m, a.max_speed_mps, a.max_accel_mps2,
+                     a.max_offset_m})
       if (!(v > 0.0)) s.fail("", "mass, stiffness, damping and limits must be > 0");
     if (a.damping_max_n_s_per_m < a.damping_min_n_s_per_m) s.fail("damping_max_n_s_per_m", "must be >= damping_min_n_s_per_m");
     s.finish();
@@ -267,6 +269,8 @@ Scenario parse_root(const YAML::Node& root_node) {
   sc.planner.proximity = sc.control.repulsion;
   sc.control.repulsion.voxel_size_m = sc.map.resolution_m;
   sc.control.agent_repulsion.voxel_size_m = sc.map.resolution_m;
+  // One clearance: the plans keep the planner's robot radius, eq. 3 on p_c relies on it.
+  sc.control.plan_clearance_m = sc.planner.robot_radius_m;
   for (const auto& d : sc.drones)
     if (sc.world.inside_obstacle(d.position)) throw ConfigError("drones: '" + d.id + "' starts inside an obstacle");
   return sc;

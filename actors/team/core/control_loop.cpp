@@ -46,11 +46,27 @@ ControlStep ControlLoop::step(std::span<const AgentState> agents, const std::opt
     team_.reset(agents);
     started_ = true;
   }
-  if (marker) out.user_force_n = admittance::user_force(marker->p, marker->v, out.p_bar, out.v_bar, config_.user);
-  out.repulsion_n = repulsion_at(admittance_.state().p_c, voxels, config_.repulsion);
-  const auto& vac = admittance_.step(out.p_r, reference_.direction(), out.user_force_n, out.repulsion_n, dt);
-  out.p_c = vac.p_c;
-  out.v_c = vac.v_c;
+  const Eigen::Vector3d p_c = admittance_.state().p_c;
+  out.repulsion_n = admittance::repulsion_across_plan(repulsion_at(p_c, voxels, config_.repulsion),
+                                                      reference_.nearest_ahead(p_c), config_.plan_clearance_m);
+  if (!marker) {
+    holding_ = true;
+    const auto& vac = admittance_.hold(dt);
+    out.p_c = vac.p_c;
+    out.v_c = vac.v_c;
+  } else {
+    if (holding_) {
+      // Resume where the team was held: a team that braked past p_c moved p_r ahead of it.
+      reference_.reanchor(p_c);
+      out.p_r = reference_.position();
+      admittance_.rebase(out.p_r);
+      holding_ = false;
+    }
+    out.user_force_n = admittance::user_force(marker->p, marker->v, out.p_bar, out.v_bar, config_.user);
+    const auto& vac = admittance_.step(out.p_r, reference_.direction(), out.user_force_n, out.repulsion_n, dt);
+    out.p_c = vac.p_c;
+    out.v_c = vac.v_c;
+  }
 
   agent_repulsion_.resize(agents.size());
   for (std::size_t i = 0; i < agents.size(); ++i) agent_repulsion_[i] = repulsion_at(agents[i].p, voxels, config_.agent_repulsion);

@@ -2,7 +2,9 @@
 
 #include "admittance/core/admittance_controller.hpp"
 #include "admittance/core/path_reference.hpp"
+#include "admittance/core/plan_repulsion.hpp"
 #include "admittance/core/repulsion.hpp"
+#include "planner/core/planner_config.hpp"
 #include "planner/core/trajectory.hpp"
 #include "team/core/team_controller.hpp"
 
@@ -48,6 +50,11 @@ struct ControlLoopConfig {
   admittance::RepulsionConfig agent_repulsion{{3.0, 0.55, 1.0}, 0.2,
                                               admittance::RepulsionAggregation::kNearestPerDirection, 0.3};
   TeamConfig team;
+  /// The clearance the planner keeps between its plans and every known voxel [m] (the
+  /// planner's robot radius; the scenario sets it from planner.robot_radius_m): within it of
+  /// the plan, eq. 3 no longer holds the migration point back along the plan
+  /// (admittance::repulsion_across_plan); <= 0 keeps eq. 3 whole.
+  double plan_clearance_m = planner::PlannerConfig{}.robot_radius_m;
 };
 
 /// Everything one control step computed (the paper's topics p_bar, F_usr, F_rep, p_c, p_c,i).
@@ -64,7 +71,12 @@ struct ControlStep {
 
 /// One tick of the team's loop: barycentre -> user force -> p_r on the plan -> variable
 /// admittance (with F_rep) -> migration point -> team law -> per-drone commands. A pure core:
-/// the team actor and the experiment both drive it.
+/// the team actor and the experiment both drive it (through ControlRound).
+///
+/// Without a marker (control released or lost) the team holds where it is: the migration point
+/// brakes to rest within its acceleration limit and stays (AdmittanceController::hold), so
+/// neither eq. 4's spring toward p_r nor a moving p_r sets the team in motion; when a marker
+/// comes back, p_r is re-anchored at the held migration point and eq. 4 resumes from there.
 class ControlLoop {
  public:
   explicit ControlLoop(const ControlLoopConfig& config = {});
@@ -75,7 +87,7 @@ class ControlLoop {
   void clear_plan();
 
   /// One step of `dt_s` [s]. `marker` is empty when nobody holds control: then F_usr = 0 and
-  /// the team holds position on its reference. `voxels` may be null (no obstacles known).
+  /// the team holds where it is. `voxels` may be null (no obstacles known).
   ControlStep step(std::span<const AgentState> agents, const std::optional<Marker>& marker, const VoxelSource* voxels,
                    double dt_s);
 
@@ -91,6 +103,7 @@ class ControlLoop {
   admittance::PathReference reference_;
   TeamController team_;
   bool started_ = false;
+  bool holding_ = false;  ///< the last step had no marker
   std::vector<Eigen::Vector3d> scratch_;
   std::vector<Eigen::Vector3d> agent_repulsion_;
 };

@@ -37,9 +37,15 @@ Eigen::Vector3d clamp_norm(const Eigen::Vector3d& x, double limit) {
 
 TeamController::TeamController(const TeamConfig& config) : config_(checked(config)) {}
 
+AgentCommand TeamController::restart_from(const AgentState& drone) const {
+  // A drone can fly faster than the team's cap (its own controller overshoots): the command
+  // restarts at its position but never above the cap.
+  return {drone.p, clamp_norm(drone.v, config_.max_speed_mps), Eigen::Vector3d::Zero()};
+}
+
 void TeamController::reset(std::span<const AgentState> agents) {
   commands_.resize(agents.size());
-  for (std::size_t i = 0; i < agents.size(); ++i) commands_[i] = {agents[i].p, agents[i].v, Eigen::Vector3d::Zero()};
+  for (std::size_t i = 0; i < agents.size(); ++i) commands_[i] = restart_from(agents[i]);
 }
 
 std::span<const AgentCommand> TeamController::step(std::span<const AgentState> agents, const Eigen::Vector3d& p_c,
@@ -55,7 +61,7 @@ std::span<const AgentCommand> TeamController::step(std::span<const AgentState> a
   // accelerations exactly); a reference that drifted from its drone restarts from it.
   for (std::size_t i = 0; i < n; ++i) {
     AgentCommand& cmd = commands_[i];
-    if ((cmd.p - agents[i].p).norm() > c.max_command_drift_m) cmd = {agents[i].p, agents[i].v, Eigen::Vector3d::Zero()};
+    if ((cmd.p - agents[i].p).norm() > c.max_command_drift_m) cmd = restart_from(agents[i]);
     positions_[i] = cmd.p;
   }
   grid_.build(positions_, c.interaction_radius_m);

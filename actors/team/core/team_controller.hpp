@@ -32,7 +32,9 @@ struct AgentCommand {
 /// gains mean what the paper's mean), and every drone's controller tracks its reference. A
 /// reference farther than max_command_drift_m from its measured drone (a real drone held
 /// back, a gust) restarts from the drone, so the team never commands what a drone cannot
-/// follow.
+/// follow. Every command keeps |v| <= max_speed_mps and |a| <= max_accel_mps2, and between
+/// restarts its velocity changes by at most max_accel_mps2 per second and its position by
+/// exactly v dt.
 class TeamController {
  public:
   /// Throws std::invalid_argument when validate(config) is not empty.
@@ -45,13 +47,15 @@ class TeamController {
                                      const Eigen::Vector3d& v_c, std::span<const Eigen::Vector3d> repulsion_n,
                                      double dt_s);
 
-  /// Commands restart from the measured states (e.g. after a hold).
+  /// Commands restart from the measured states (e.g. after a hold), their speed within the cap.
   void reset(std::span<const AgentState> agents);
 
   std::span<const AgentCommand> commands() const { return commands_; }
   const TeamConfig& config() const { return config_; }
 
  private:
+  AgentCommand restart_from(const AgentState& drone) const;
+
   TeamConfig config_;
   NeighborGrid grid_;
   std::vector<Eigen::Vector3d> positions_;

@@ -215,4 +215,62 @@ CAF_TEST(the planner asks the map for its window and answers with a plan around 
   sched.run();
 }
 
+CAF_TEST(released control holds the team where it is: the migration point comes to rest and the commands stop) {
+  auto planner = sys.spawn(no_planner);
+  auto map = sys.spawn(map_actor, MapActorConfig{{}, 0.2});
+  TeamActorConfig config;
+  config.drones = 2;
+  auto team = sys.spawn(team_actor, config, planner, map);
+  sched.run();
+  self->send(team, subscribe_atom::value, sink);
+  std::vector<sim::DroneState> drones(2);
+  drones[0].p = Eigen::Vector3d(0.75, 0, 1);
+  drones[1].p = Eigen::Vector3d(-0.75, 0, 1);
+  // One round: the drones report, the fallback timer runs the round (the test clock stands
+  // still), the drones follow their commands exactly (they arrive in slot order).
+  auto round = [&] {
+    for (std::size_t i = 0; i < drones.size(); ++i) self->send(team, odom_atom::value, i, drones[i], 0.0);
+    sched.run();
+    sched.trigger_timeouts();
+    sched.run();
+    std::size_t slot = 0;
+    while (self->mailbox().size() > 0)
+      self->receive(
+          [&](command_atom, const sim::DroneCommand& c) {
+            drones[slot % drones.size()].p = c.p;
+            drones[slot % drones.size()].v = c.v;
+            ++slot;
+          },
+          [](caf::message&) {});
+  };
+  auto migration_point = [&] {
+    const auto* m = frames->of(fb::Message::TeamState).back()->message_as_TeamState()->migration_point();
+    return Eigen::Vector3d(m->x(), m->y(), m->z());
+  };
+  // GIVEN an operator dragging the marker 1.5 m ahead of the team toward +y for 300 rounds
+  for (int k = 0; k < 300; ++k) {
+    const Eigen::Vector3d p_bar = 0.5 * (drones[0].p + drones[1].p);
+    self->send(team, marker_atom::value,
+               std::optional<team::Marker>{team::Marker{p_bar + Eigen::Vector3d(0, 1.5, 0), Eigen::Vector3d::Zero()}});
+    round();
+  }
+  const Eigen::Vector3d pulled = migration_point();
+  CAF_REQUIRE_GREATER(pulled.y(), 0.3);
+  // WHEN the lease is freed (the session sends an empty marker)
+  self->send(team, marker_atom::value, std::optional<team::Marker>{});
+  for (int k = 0; k < 600; ++k) round();
+  // THEN the migration point came to rest within its braking distance of where it was let go
+  // (v^2 / 2a <= 0.5 m at the default 1 m/s and 1 m/s^2) and never sprang back ...
+  const Eigen::Vector3d rested = migration_point();
+  CAF_CHECK_GREATER_OR_EQUAL(rested.y(), pulled.y());
+  CAF_CHECK_LESS(rested.y() - pulled.y(), 0.5 + 1e-6);
+  // ... and nothing moves any more
+  const auto before = drones;
+  for (int k = 0; k < 50; ++k) round();
+  CAF_CHECK_LESS((migration_point() - rested).norm(), 1e-9);
+  for (std::size_t i = 0; i < drones.size(); ++i) CAF_CHECK_LESS((drones[i].p - before[i].p).norm(), 0.02);
+  for (auto& a_ : {team, map, planner}) anon_send_exit(a_, caf::exit_reason::user_shutdown);
+  sched.run();
+}
+
 CAF_TEST_FIXTURE_SCOPE_END()

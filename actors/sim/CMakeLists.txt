@@ -1,8 +1,9 @@
 # Simulation core: true world geometry, a ray-cast depth sensor, drone dynamics and the
-# scripted operator. Shared by the benchmarks, the experiment, the server and the drone
+# scripted operator; the seeded scene family and the plan-following operator model. Shared by the benchmarks, the experiment, the server and the drone
 # simulator.
 flockxr_add_core(sim
-  SOURCES core/world.cpp core/depth_sensor.cpp core/drone_dynamics.cpp core/scripted_operator.cpp)
+  SOURCES core/world.cpp core/depth_sensor.cpp core/drone_dynamics.cpp core/scripted_operator.cpp
+    core/clearance_grid.cpp core/scene_family.cpp core/plan_following_operator.cpp)
 
 # Scenario files (YAML, yaml-cpp): world, team, goal, operator script and every parameter.
 find_package(yaml-cpp REQUIRED)

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "sim/core/marker_operator.hpp"
+
 #include <Eigen/Core>
 
 #include <optional>
@@ -32,7 +34,7 @@ struct OperatorScript {
 };
 
 /// The scripted operator of the experiment and of headless clients.
-class ScriptedOperator {
+class ScriptedOperator final : public MarkerOperator {
  public:
   explicit ScriptedOperator(OperatorScript script) : script_(std::move(script)) {}
 
@@ -40,13 +42,13 @@ class ScriptedOperator {
   /// the point of the current plan `lead_m` ahead of the team (none: the marker waits).
   /// Returns the marker position; the first call puts it on the barycentre.
   const Eigen::Vector3d& update(double dt_s, const Eigen::Vector3d& p_bar,
-                                const std::optional<Eigen::Vector3d>& plan_point = std::nullopt);
+                                const std::optional<Eigen::Vector3d>& plan_point = std::nullopt) override;
 
   /// Lead distance wanted by the current step (for the caller's plan_point) [m].
-  double current_lead_m() const;
+  double current_lead_m() const override;
   const Eigen::Vector3d& position() const { return p_; }
   /// Marker velocity over the last update [m/s].
-  const Eigen::Vector3d& velocity() const { return v_; }
+  const Eigen::Vector3d& velocity() const override { return v_; }
   /// True once every step is done.
   bool finished() const { return next_ >= script_.steps.size(); }
 

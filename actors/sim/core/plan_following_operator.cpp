@@ -1,0 +1,119 @@
+#include "sim/core/plan_following_operator.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace flockxr::sim {
+
+PlanFollowingOperatorConfig operator_config_from_script(const OperatorScript& script,
+                                                        const PlanFollowingOperatorConfig& defaults) {
+  PlanFollowingOperatorConfig c = defaults;
+  c.start_delay_s = script.start_delay_s;
+  c.leash_m = script.leash_m;
+  const auto first = [&](OperatorStep::Kind kind) -> const OperatorStep* {
+    for (const auto& step : script.steps)
+      if (step.kind == kind) return &step;
+    return nullptr;
+  };
+  if (const auto* follow = first(OperatorStep::Kind::kFollowPlan)) {
+    c.lead_m = follow->lead_m;
+    c.follow_speed_mps = follow->speed_mps;
+  }
+  if (const auto* waypoint = first(OperatorStep::Kind::kWaypoint)) {
+    c.suggest_speed_mps = waypoint->speed_mps;
+    c.suggest_timeout_s = std::min(waypoint->duration_s, 60.0);
+    c.hold_s = waypoint->hold_s;
+  }
+  return c;
+}
+
+PlanFollowingOperator::PlanFollowingOperator(PlanFollowingOperatorConfig config, const World& world,
+                                             const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
+                                             const Eigen::Vector2d& area_min, const Eigen::Vector2d& area_max)
+    : config_(config), world_(world) {
+  const ClearanceGrid grid(world, area_min, area_max, config.route_cell_m, start.z());
+  route_ = grid.safest_route(start.head<2>(), goal.head<2>(), config_.safe_clearance_m);
+}
+
+void PlanFollowingOperator::move_toward(const Eigen::Vector3d& target, double speed, double dt,
+                                        const Eigen::Vector3d& p_bar) {
+  const Eigen::Vector3d to_go = target - p_;
+  const double distance = to_go.norm();
+  if (distance < 1e-9) return;
+  const double step = std::min(distance, std::max(speed, 1e-6) * dt);
+  const Eigen::Vector3d candidate = p_ + to_go * (step / distance);
+  // A hand on a leash: never farther from the team than the leash, unless coming back.
+  if ((candidate - p_bar).norm() <= config_.leash_m || (candidate - p_bar).norm() < (p_ - p_bar).norm()) p_ = candidate;
+}
+
+Eigen::Vector3d PlanFollowingOperator::point_ahead_on_route(const Eigen::Vector3d& p_bar, double ahead_m) const {
+  const auto& pts = route_->points;
+  if (pts.size() < 2) return Eigen::Vector3d(pts.front().x(), pts.front().y(), p_bar.z());
+  // The barycentre's projection on the route, as an arc length.
+  double best = std::numeric_limits<double>::infinity(), s_at = 0.0, s = 0.0;
+  for (std::size_t i = 1; i < pts.size(); ++i) {
+    const Eigen::Vector2d seg = pts[i] - pts[i - 1];
+    const double length = seg.norm();
+    const double u = length > 1e-12 ? std::clamp((p_bar.head<2>() - pts[i - 1]).dot(seg) / (length * length), 0.0, 1.0) : 0.0;
+    const double d = (pts[i - 1] + u * seg - p_bar.head<2>()).norm();
+    if (d < best) {
+      best = d;
+      s_at = s + u * length;
+    }
+    s += length;
+  }
+  // Walk ahead from there, stopping at the route's end.
+  double left = s_at + ahead_m;
+  for (std::size_t i = 1; i < pts.size(); ++i) {
+    const double length = (pts[i] - pts[i - 1]).norm();
+    if (left <= length) {
+      const Eigen::Vector2d q = pts[i - 1] + (pts[i] - pts[i - 1]) * (length > 1e-12 ? left / length : 0.0);
+      return Eigen::Vector3d(q.x(), q.y(), p_bar.z());
+    }
+    left -= length;
+  }
+  return Eigen::Vector3d(pts.back().x(), pts.back().y(), p_bar.z());
+}
+
+const Eigen::Vector3d& PlanFollowingOperator::update(double dt, const Eigen::Vector3d& p_bar,
+                                                     const std::optional<Eigen::Vector3d>& plan_point) {
+  if (!started_) {
+    p_ = p_bar;
+    started_ = true;
+  }
+  const Eigen::Vector3d before = p_;
+  clock_s_ += dt;
+  phase_clock_s_ += dt;
+  auto enter = [&](Phase next) {
+    phase_ = next;
+    phase_clock_s_ = 0.0;
+  };
+  switch (phase_) {
+    case Phase::kWaiting:
+      if (clock_s_ >= config_.start_delay_s) enter(Phase::kFollowing);
+      break;
+    case Phase::kFollowing:
+      if (plan_point) move_toward(*plan_point, config_.follow_speed_mps, dt, p_bar);
+      if (route_ && world_.distance_to_obstacles(p_bar) < config_.suggest_within_m) {
+        suggestion_ = point_ahead_on_route(p_bar, config_.suggest_ahead_m);
+        suggested_at_s_ = clock_s_;
+        enter(Phase::kSuggesting);
+      }
+      break;
+    case Phase::kSuggesting:
+      move_toward(*suggestion_, config_.suggest_speed_mps, dt, p_bar);
+      // Reached, or given up on (a hand on a leash that cannot get there): hold.
+      if ((*suggestion_ - p_).norm() < 1e-6 || phase_clock_s_ >= config_.suggest_timeout_s) enter(Phase::kHolding);
+      break;
+    case Phase::kHolding:
+      if (phase_clock_s_ >= config_.hold_s) enter(Phase::kFollowingToGoal);
+      break;
+    case Phase::kFollowingToGoal:
+      if (plan_point) move_toward(*plan_point, config_.follow_speed_mps, dt, p_bar);
+      break;
+  }
+  v_ = dt > 0.0 ? Eigen::Vector3d((p_ - before) / dt) : Eigen::Vector3d::Zero();
+  return p_;
+}
+
+}  // namespace flockxr::sim

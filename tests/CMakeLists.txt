@@ -120,3 +120,13 @@ endif()
 add_executable(flockxr_client_tests clients/run_recorder_test.cpp)
 target_link_libraries(flockxr_client_tests PRIVATE flockxr_run_recorder flockxr_doctest_main flockxr::options)
 doctest_discover_tests(flockxr_client_tests TEST_PREFIX "client: ")
+
+# The scene family study: its statistics and pairing (doctest), and a small family flown
+# end to end as the method's bar (8 scenes x 2 conditions x 1 seed; about 10-20 s on 2 idle cores).
+add_executable(flockxr_study_tests study/paired_stats_test.cpp)
+target_link_libraries(flockxr_study_tests PRIVATE flockxr_study_core flockxr_doctest_main flockxr::options)
+doctest_discover_tests(flockxr_study_tests TEST_PREFIX "study: ")
+add_test(NAME "study: both conditions reach the goal on 95 % of a small scene family with no collision"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study/study_family_test.sh $<TARGET_FILE:flockxr-study>)
+set_tests_properties("study: both conditions reach the goal on 95 % of a small scene family with no collision"
+                     PROPERTIES TIMEOUT 600)

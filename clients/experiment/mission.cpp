@@ -52,7 +52,7 @@ void turn_toward_motion(sim::DroneState& d, double dt) {
 
 }  // namespace
 
-RunLog run_mission(const sim::Scenario& sc, Condition condition, unsigned seed) {
+RunLog run_mission(const sim::Scenario& sc, Condition condition, unsigned seed, const MissionOptions& options) {
   RunLog log;
   log.condition = condition;
   log.seed = seed;
@@ -64,7 +64,8 @@ RunLog run_mission(const sim::Scenario& sc, Condition condition, unsigned seed) 
   map::OccupancyMap map(sc.map);
   const MapVoxels voxels(map);
   team::ControlLoop control(sc.control);
-  sim::ScriptedOperator person(sc.operator_script);
+  sim::ScriptedOperator scripted(sc.operator_script);
+  sim::MarkerOperator& person = options.person ? *options.person : scripted;
   const sim::DepthSensor sensor(sc.sensor);
   std::mt19937 rng(seed);
 
@@ -100,6 +101,7 @@ RunLog run_mission(const sim::Scenario& sc, Condition condition, unsigned seed) 
 
     if (t + 1e-9 >= next_cloud) {
       for (const auto& d : drones) {
+        if (options.map_from_first_drone_only && &d != &drones.front()) break;
         const auto T = body_pose(d);
         map.insert_cloud(sensor.scan(sc.world, T, rng), T);
       }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "sim/core/marker_operator.hpp"
 #include "sim/scenario/scenario.hpp"
 
 #include <Eigen/Core>
@@ -39,10 +40,19 @@ struct RunLog {
   double plan_ms_total = 0.0;
 };
 
+/// What a study varies in a run besides the scenario.
+struct MissionOptions {
+  /// The operator moving the marker; null: the scenario's scripted operator. Not owned.
+  sim::MarkerOperator* person = nullptr;
+  /// Only the first drone's depth camera fills the map (the paper's perception, A_0), not
+  /// every drone's (the fused map).
+  bool map_from_first_drone_only = false;
+};
+
 /// Runs the scenario closed-loop, faster than real time and deterministic for a seed:
 /// simulated drones with depth sensors fill the map (which starts empty), the planner replans
 /// on its period (and early when the pull changes), the control loop turns the scripted
 /// operator's marker and the plan into commands, the drones' dynamics follow them.
-RunLog run_mission(const sim::Scenario& scenario, Condition condition, unsigned seed);
+RunLog run_mission(const sim::Scenario& scenario, Condition condition, unsigned seed, const MissionOptions& options = {});
 
 }  // namespace flockxr::experiment

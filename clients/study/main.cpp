@@ -1,0 +1,139 @@
+// flockxr-study: the paper's claim tested on a seeded family of scenes, and the sensitivity
+// of the paper's scene to the operator, the gains, rho_usr, F_s, the gap and the perception.
+#include "sensitivity.hpp"
+#include "study_report.hpp"
+#include "study_runner.hpp"
+#include "study_scenario.hpp"
+
+#include "sim/core/scene_family.hpp"
+#include "sim/scenario/scenario.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <thread>
+
+#ifndef FLOCKXR_DEFAULT_SCENARIO
+#define FLOCKXR_DEFAULT_SCENARIO "deploy/scenarios/paper.yaml"
+#endif
+
+namespace {
+
+using namespace flockxr;
+
+std::string command_line(int argc, char** argv) {
+  std::string s = "flockxr-study";
+  for (int i = 1; i < argc; ++i) s += std::string(" ") + argv[i];
+  return s;
+}
+
+/// Fails (exit 3) when a condition reached the goal in fewer than `min_success` of its runs
+/// or any run collided; prints why.
+int check(const std::vector<study::RunResult>& runs, double min_success) {
+  int status = 0;
+  for (const auto c : {experiment::Condition::kBaseline, experiment::Condition::kShared}) {
+    std::size_t n = 0, reached = 0, collided = 0;
+    for (const auto& r : runs) {
+      if (r.condition != c) continue;
+      ++n;
+      reached += r.metrics.reached_goal > 0.5;
+      collided += r.collided;
+      if (r.metrics.reached_goal < 0.5)
+        std::printf("  %s scene %zu (%s) seed %u did not reach the goal in %.0f s (min obstacle %.2f m)\n",
+                    experiment::to_string(c), r.scene, sim::to_string(r.kind), r.seed, r.metrics.time_to_goal_s,
+                    r.metrics.min_obstacle_distance_m);
+      if (r.collided)
+        std::printf("  %s scene %zu (%s) seed %u collided: a drone %.3f m from an obstacle\n", experiment::to_string(c),
+                    r.scene, sim::to_string(r.kind), r.seed, r.metrics.min_obstacle_distance_m);
+    }
+    const double rate = n ? static_cast<double>(reached) / static_cast<double>(n) : 0.0;
+    std::printf("%-8s reached the goal in %zu/%zu runs (%.0f %%), %zu with a collision\n", experiment::to_string(c),
+                reached, n, 100.0 * rate, collided);
+    if (rate + 1e-9 < min_success || collided > 0) status = 3;
+  }
+  if (status) std::printf("FAILED: below %.0f %% success or a collision\n", 100.0 * min_success);
+  return status;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Tests the paper's claim (baseline: J_usr off, shared control: J_usr on) on a seeded family of scenes, "
+               "and the paper's scene's sensitivity to its parameters."};
+  std::string out_dir, scenario_path = FLOCKXR_DEFAULT_SCENARIO;
+  int scenes = 0, seeds = 3, family_seed = 1;
+  unsigned jobs = std::max(2u, std::thread::hardware_concurrency());
+  bool sensitivity = false;
+  double min_success = 0.0;
+  app.add_option("--out", out_dir, "Directory for the report")->required();
+  app.add_option("--scenario", scenario_path, "Base scenario: every parameter, the team and the operator's script")
+      ->capture_default_str();
+  app.add_option("--family", scenes, "Scenes of the family to fly (0: none)")->check(CLI::Range(0, 1000));
+  app.add_option("--seeds", seeds, "Seeds per scene and condition")->check(CLI::Range(1, 100))->capture_default_str();
+  app.add_option("--family-seed", family_seed, "Seed that draws the family")->check(CLI::Range(0, 1 << 30))->capture_default_str();
+  app.add_option("--jobs", jobs, "Runs flown at once")->check(CLI::Range(1, 64))->capture_default_str();
+  app.add_flag("--sensitivity", sensitivity, "Also fly the sensitivity table on the scenario's own scene");
+  app.add_option("--min-success", min_success,
+                 "Exit 3 when a condition of the family reaches the goal in fewer than this share of runs, or any run collides")
+      ->check(CLI::Range(0.0, 1.0));
+  CLI11_PARSE(app, argc, argv);
+  if (scenes == 0 && !sensitivity) {
+    std::cerr << "flockxr-study: nothing to do: give --family N and/or --sensitivity\n";
+    return 2;
+  }
+
+  const auto loaded = sim::load_scenario(scenario_path);
+  if (!loaded.scenario) {
+    std::cerr << "flockxr-study: " << loaded.error << "\n";
+    return 2;
+  }
+  const sim::Scenario& base = *loaded.scenario;
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec) {
+    std::cerr << "flockxr-study: cannot create " << out_dir << ": " << ec.message() << "\n";
+    return 2;
+  }
+  const std::string command = command_line(argc, argv);
+  const auto t0 = std::chrono::steady_clock::now();
+  int status = 0;
+
+  if (scenes > 0) {
+    sim::SceneFamilyConfig family_config;
+    family_config.clearance_m = base.planner.robot_radius_m;
+    family_config.flight_height_m = study::formation_centre(base).z();
+    family_config.goal_tolerance_m = base.loop.goal_tolerance_m;
+    const auto family = sim::draw_family(static_cast<std::size_t>(scenes), static_cast<unsigned>(family_seed), family_config);
+    if (!family.error.empty()) {
+      std::cerr << "flockxr-study: " << family.error << "\n";
+      return 2;
+    }
+    const auto person = sim::operator_config_from_script(base.operator_script);
+    std::vector<study::Job> list;
+    for (const auto& scene : family.scenes)
+      for (int seed = 1; seed <= seeds; ++seed)
+        for (const auto c : {experiment::Condition::kBaseline, experiment::Condition::kShared})
+          list.push_back({"family", scene, study::scene_scenario(base, scene), person, c, static_cast<unsigned>(seed), false});
+    const auto runs = study::fly_all(list, jobs, "family");
+    if (auto e = study::write_family_report(out_dir, family.scenes, runs, command, 1); !e.empty()) {
+      std::cerr << "flockxr-study: " << e << "\n";
+      return 1;
+    }
+    status = check(runs, min_success);
+    std::printf("wrote %s/table.md, table.csv, runs.csv, scenes.svg, paired_*.svg\n", out_dir.c_str());
+  }
+  if (sensitivity) {
+    const auto variants = study::paper_variants();
+    const auto runs = study::fly_all(study::sensitivity_jobs(base, variants, static_cast<unsigned>(seeds)), jobs, "sensitivity");
+    if (auto e = study::write_sensitivity_report(out_dir, variants, runs, command); !e.empty()) {
+      std::cerr << "flockxr-study: " << e << "\n";
+      return 1;
+    }
+    std::printf("wrote %s/sensitivity.md, sensitivity.csv, sensitivity_runs.csv\n", out_dir.c_str());
+  }
+  std::printf("%.0f s with %u jobs\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), jobs);
+  return status;
+}

@@ -1,0 +1,330 @@
+#include "study_report.hpp"
+
+#include "svg_plot.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <tuple>
+
+namespace flockxr::study {
+
+using experiment::Condition;
+using experiment::kMetricNames;
+
+std::string fmt(double v, int digits) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+std::string fmt(const Interval& i, int digits) {
+  if (i.n == 0) return "-";
+  std::string s = i.mean >= 0 ? "+" : "";
+  s += fmt(i.mean, digits);
+  s += " [" + fmt(i.lo, digits);
+  s += ", " + fmt(i.hi, digits);
+  return s + "]";
+}
+
+double route_gap_m(const std::vector<Eigen::Vector2d>& a, const std::vector<Eigen::Vector2d>& b) {
+  if (a.empty() || b.empty()) return 0.0;
+  auto directed = [](const std::vector<Eigen::Vector2d>& from, const std::vector<Eigen::Vector2d>& to) {
+    double worst = 0.0;
+    for (const auto& p : from) {
+      double best = std::numeric_limits<double>::infinity();
+      for (const auto& q : to) best = std::min(best, (p - q).squaredNorm());
+      worst = std::max(worst, best);
+    }
+    return std::sqrt(worst);
+  };
+  return std::max(directed(a, b), directed(b, a));
+}
+
+std::vector<Pair> pair_runs(const std::vector<RunResult>& runs) {
+  std::map<std::tuple<std::string, std::size_t, unsigned>, Pair> by_key;
+  for (const RunResult& r : runs) {
+    auto& p = by_key[{r.group, r.scene, r.seed}];
+    (r.condition == Condition::kBaseline ? p.baseline : p.shared) = &r;
+  }
+  std::vector<Pair> pairs;
+  for (auto& [key, p] : by_key) {
+    if (!p.baseline || !p.shared) continue;
+    p.route_gap_m = route_gap_m(p.baseline->path, p.shared->path);
+    pairs.push_back(p);
+  }
+  return pairs;
+}
+
+bool counts_for(std::size_t metric, const Pair& pair) {
+  const bool censored = metric <= 2;  // distance traveled, time to goal, mean velocity
+  return !censored || (pair.baseline->metrics.reached_goal > 0.5 && pair.shared->metrics.reached_goal > 0.5);
+}
+
+Interval paired_difference(const std::vector<Pair>& pairs, std::size_t metric, unsigned bootstrap_seed) {
+  std::vector<double> d;
+  std::vector<std::size_t> cluster;
+  for (const Pair& p : pairs) {
+    if (!counts_for(metric, p)) continue;
+    d.push_back(experiment::values(p.shared->metrics)[metric] - experiment::values(p.baseline->metrics)[metric]);
+    cluster.push_back(p.shared->scene);
+  }
+  return bootstrap_mean(d, cluster, bootstrap_seed + static_cast<unsigned>(metric));
+}
+
+std::string runs_csv_header() {
+  std::string h = "group,scene,class,condition,seed";
+  for (const char* name : kMetricNames) h += std::string(",") + name;
+  return h + ",collided,suggested_at_s,plans,failed_plans,bar_lateral_m,peak_user_force_n,strained_s,route_gap_m";
+}
+
+std::string runs_csv_line(const RunResult& r, double route_gap) {
+  std::ostringstream line;
+  line << r.group << "," << r.scene << "," << sim::to_string(r.kind) << "," << experiment::to_string(r.condition) << ","
+       << r.seed;
+  for (double v : experiment::values(r.metrics)) line << "," << fmt(v, 4);
+  line << "," << (r.collided ? 1 : 0) << "," << fmt(r.suggested_at_s, 2) << "," << r.plans << "," << r.failed_plans << ","
+       << fmt(r.metrics.bar_lateral_m, 3) << "," << fmt(r.peak_user_force_n, 2) << "," << fmt(r.strained_s, 2) << ","
+       << fmt(route_gap, 3);
+  return line.str();
+}
+
+namespace {
+
+constexpr const char* kLabels[7] = {"distance traveled [m]", "time to goal [s]", "mean velocity [m/s]",
+                                    "min. distance to obstacles [m]", "min. distance inter-agent [m]",
+                                    "mean user force [N]", "reached the goal"};
+const char* kClassColour[4] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd"};
+
+std::size_t class_index(sim::SceneClass c) {
+  return static_cast<std::size_t>(std::find(sim::kSceneClasses.begin(), sim::kSceneClasses.end(), c) -
+                                  sim::kSceneClasses.begin());
+}
+
+/// Mean and sample standard deviation of one metric over a condition's runs (censored
+/// metrics over the runs that reached the goal).
+std::pair<double, double> mean_sd(const std::vector<const RunResult*>& runs, std::size_t metric) {
+  std::vector<double> v;
+  for (const RunResult* r : runs)
+    if (metric > 2 || r->metrics.reached_goal > 0.5) v.push_back(experiment::values(r->metrics)[metric]);
+  if (v.empty()) return {0.0, 0.0};
+  double m = 0.0, s = 0.0;
+  for (double x : v) m += x / static_cast<double>(v.size());
+  for (double x : v) s += (x - m) * (x - m);
+  return {m, v.size() > 1 ? std::sqrt(s / static_cast<double>(v.size() - 1)) : 0.0};
+}
+
+struct ConditionSummary {
+  std::size_t runs = 0, reached = 0, collided = 0;
+  double worst_clearance_m = std::numeric_limits<double>::infinity();
+};
+
+ConditionSummary summarize(const std::vector<const RunResult*>& runs) {
+  ConditionSummary s;
+  for (const RunResult* r : runs) {
+    ++s.runs;
+    s.reached += r->metrics.reached_goal > 0.5;
+    s.collided += r->collided;
+    s.worst_clearance_m = std::min(s.worst_clearance_m, r->metrics.min_obstacle_distance_m);
+  }
+  return s;
+}
+
+std::string write_paired_plots(const std::string& dir, const std::vector<Pair>& pairs) {
+  for (std::size_t m = 0; m < 6; ++m) {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const Pair& p : pairs) {
+      if (!counts_for(m, p)) continue;
+      for (const RunResult* r : {p.baseline, p.shared}) {
+        lo = std::min(lo, experiment::values(r->metrics)[m]);
+        hi = std::max(hi, experiment::values(r->metrics)[m]);
+      }
+    }
+    if (!(hi >= lo)) lo = 0.0, hi = 1.0;
+    const double pad = std::max(1e-3, 0.05 * (hi - lo));
+    const Eigen::Vector2d range(lo - pad, hi + pad);
+    plot::Figure fig(560, 500, std::string("Paired runs: ") + kLabels[m]);
+    auto& panel = fig.add(plot::Panel(70, 50, 400, 380, "one dot per scene and seed; above the line: shared larger",
+                                      range, range, std::string("baseline: ") + kLabels[m],
+                                      std::string("shared: ") + kLabels[m]));
+    panel.polyline({Eigen::Vector2d(range.x(), range.x()), Eigen::Vector2d(range.y(), range.y())}, "#888888", 1.0);
+    for (const Pair& p : pairs) {
+      if (!counts_for(m, p)) continue;
+      panel.dot(Eigen::Vector2d(experiment::values(p.baseline->metrics)[m], experiment::values(p.shared->metrics)[m]),
+                kClassColour[class_index(p.shared->kind)]);
+    }
+    for (std::size_t c = 0; c < 4; ++c) panel.legend(sim::to_string(sim::kSceneClasses[c]), kClassColour[c]);
+    const std::string path = dir + "/paired_" + kMetricNames[m] + ".svg";
+    if (!fig.write(path)) return "cannot write " + path;
+  }
+  return "";
+}
+
+std::string write_scene_plot(const std::string& dir, const std::vector<sim::Scene>& scenes, const std::vector<Pair>& pairs) {
+  const std::size_t cols = 5, rows = (scenes.size() + cols - 1) / cols;
+  const double w = 260, h = 230;
+  plot::Figure fig(cols * (w + 60) + 40, rows * (h + 70) + 60,
+                   "Scenes and barycentre paths, first seed: baseline (blue), shared (red); marker suggestion (orange)");
+  for (std::size_t i = 0; i < scenes.size(); ++i) {
+    const sim::Scene& s = scenes[i];
+    const Pair* pair = nullptr;
+    for (const Pair& p : pairs)
+      if (p.shared->scene == s.index && (!pair || p.shared->seed < pair->shared->seed)) pair = &p;
+    std::string title = std::to_string(s.index) + " " + sim::to_string(s.kind);
+    if (pair)
+      title += std::string(": ") + (pair->baseline->metrics.reached_goal > 0.5 ? "B ok" : "B FAIL") +
+               (pair->shared->metrics.reached_goal > 0.5 ? ", S ok" : ", S FAIL");
+    // A square view round start and goal.
+    const Eigen::Vector2d centre = 0.5 * (s.start + s.goal).head<2>();
+    const double half = 0.5 * (s.goal - s.start).head<2>().norm() + 1.5;
+    auto& panel = fig.add(plot::Panel(50 + static_cast<double>(i % cols) * (w + 60), 60 + static_cast<double>(i / cols) * (h + 70),
+                                      w, h, title, Eigen::Vector2d(centre.x() - half, centre.x() + half),
+                                      Eigen::Vector2d(centre.y() - half * h / w, centre.y() + half * h / w), "x [m]", "y [m]"));
+    for (const auto& b : s.world.boxes()) panel.rect(b.min.head<2>(), b.max.head<2>(), "#999999");
+    for (const auto& c : s.world.cylinders()) panel.circle(c.center_xy, c.radius_m, "#999999");
+    if (pair) {
+      panel.polyline(pair->baseline->path, "#1f77b4", 1.5);
+      panel.polyline(pair->shared->path, "#d62728", 1.5);
+    }
+    panel.dot(s.start.head<2>(), "#000000");
+    panel.dot(s.goal.head<2>(), "#2ca02c");
+  }
+  const std::string path = dir + "/scenes.svg";
+  return fig.write(path) ? "" : "cannot write " + path;
+}
+
+}  // namespace
+
+std::string write_family_report(const std::string& dir, const std::vector<sim::Scene>& scenes,
+                                const std::vector<RunResult>& runs, const std::string& command, unsigned bootstrap_seed) {
+  const auto pairs = pair_runs(runs);
+  std::vector<const RunResult*> by_condition[2];
+  for (const RunResult& r : runs) by_condition[r.condition == Condition::kShared].push_back(&r);
+
+  {
+    std::ofstream csv(dir + "/runs.csv");
+    csv << runs_csv_header() << "\n";
+    for (const Pair& p : pairs)
+      for (const RunResult* r : {p.baseline, p.shared}) csv << runs_csv_line(*r, p.route_gap_m) << "\n";
+    if (!csv) return "cannot write " + dir + "/runs.csv";
+  }
+
+  // Scopes of the paired differences: every pair, each class, then by route.
+  struct Scope {
+    std::string name;
+    std::vector<Pair> pairs;
+  };
+  std::vector<Scope> scopes{{"all", pairs}};
+  for (const auto c : sim::kSceneClasses) {
+    Scope s{sim::to_string(c), {}};
+    for (const Pair& p : pairs)
+      if (p.shared->kind == c) s.pairs.push_back(p);
+    scopes.push_back(std::move(s));
+  }
+  Scope apart{"routes_differ", {}}, same{"same_route", {}};
+  for (const Pair& p : pairs) (p.route_gap_m > kDifferentRouteM ? apart : same).pairs.push_back(p);
+  scopes.push_back(std::move(apart));
+  scopes.push_back(std::move(same));
+
+  std::vector<std::vector<Interval>> diff(scopes.size(), std::vector<Interval>(7));
+  for (std::size_t s = 0; s < scopes.size(); ++s)
+    for (std::size_t m = 0; m < 7; ++m) diff[s][m] = paired_difference(scopes[s].pairs, m, bootstrap_seed);
+
+  {
+    std::ofstream csv(dir + "/table.csv");
+    csv << "scope,metric,pairs,baseline_mean,shared_mean,difference,ci95_lo,ci95_hi\n";
+    for (std::size_t s = 0; s < scopes.size(); ++s) {
+      for (std::size_t m = 0; m < 7; ++m) {
+        double b = 0.0, sh = 0.0;
+        std::size_t n = 0;
+        for (const Pair& p : scopes[s].pairs) {
+          if (!counts_for(m, p)) continue;
+          b += experiment::values(p.baseline->metrics)[m];
+          sh += experiment::values(p.shared->metrics)[m];
+          ++n;
+        }
+        const double k = n ? static_cast<double>(n) : 1.0;
+        csv << scopes[s].name << "," << kMetricNames[m] << "," << n << "," << fmt(b / k, 4) << "," << fmt(sh / k, 4) << ","
+            << fmt(diff[s][m].mean, 4) << "," << fmt(diff[s][m].lo, 4) << "," << fmt(diff[s][m].hi, 4) << "\n";
+      }
+    }
+    if (!csv) return "cannot write " + dir + "/table.csv";
+  }
+
+  std::ostringstream md;
+  const auto base = summarize(by_condition[0]), shared = summarize(by_condition[1]);
+  md << "# Scene family study\n\n`" << command << "`\n\n" << scenes.size() << " scenes, " << pairs.size()
+     << " pairs of runs (baseline: J_usr off; shared: J_usr on; the same scene, operator model and seed).\n"
+     << "Collision: a drone centre closer than " << fmt(kCollisionDistanceM, 2) << " m to the true surface.\n\n"
+     << "## Per condition\n\n| | baseline | shared |\n|---|---|---|\n"
+     << "| reached the goal | " << base.reached << "/" << base.runs << " | " << shared.reached << "/" << shared.runs << " |\n"
+     << "| runs with a collision | " << base.collided << " | " << shared.collided << " |\n"
+     << "| smallest distance to obstacles in any run [m] | " << fmt(base.worst_clearance_m) << " | "
+     << fmt(shared.worst_clearance_m) << " |\n";
+  for (std::size_t m = 0; m < 6; ++m) {
+    const auto b = mean_sd(by_condition[0], m), s = mean_sd(by_condition[1], m);
+    md << "| " << kLabels[m] << (m <= 2 ? " (runs that reached)" : "") << " | " << fmt(b.first) << " ± " << fmt(b.second)
+       << " | " << fmt(s.first) << " ± " << fmt(s.second) << " |\n";
+  }
+  md << "\n### Per scene class\n\n| class | baseline reached | shared reached | baseline collisions | shared collisions | "
+        "baseline closest [m] | shared closest [m] |\n|---|---|---|---|---|---|---|\n";
+  for (const auto c : sim::kSceneClasses) {
+    std::vector<const RunResult*> b, s;
+    for (const RunResult* r : by_condition[0])
+      if (r->kind == c) b.push_back(r);
+    for (const RunResult* r : by_condition[1])
+      if (r->kind == c) s.push_back(r);
+    const auto sb = summarize(b), ss = summarize(s);
+    md << "| " << sim::to_string(c) << " | " << sb.reached << "/" << sb.runs << " | " << ss.reached << "/" << ss.runs << " | "
+       << sb.collided << " | " << ss.collided << " | " << fmt(sb.worst_clearance_m) << " | " << fmt(ss.worst_clearance_m)
+       << " |\n";
+  }
+  md << "\n## Paired differences, shared minus baseline: mean [95 % bootstrap interval]\n\n"
+     << "Scenes resampled with replacement (2000 resamples, seed " << bootstrap_seed
+     << "); distance, time and velocity over the pairs where both reached the goal, the rest over every pair. "
+     << "`routes_differ`: the two barycentre paths were more than " << fmt(kDifferentRouteM, 1)
+     << " m apart somewhere (they went different ways).\n\n| metric |";
+  for (const auto& s : scopes) md << " " << s.name << " |";
+  md << "\n|---|";
+  for (std::size_t s = 0; s < scopes.size(); ++s) md << "---|";
+  md << "\n| pairs |";
+  for (const auto& s : scopes) md << " " << s.pairs.size() << " |";
+  md << "\n";
+  for (std::size_t m : {6u, 0u, 1u, 2u, 3u, 4u, 5u}) {
+    md << "| " << kLabels[m] << " |";
+    for (std::size_t s = 0; s < scopes.size(); ++s) md << " " << fmt(diff[s][m]) << " |";
+    md << "\n";
+  }
+  md << "\n## Per scene (first seed)\n\n| scene | class | drawn | baseline | shared | route gap [m] | suggested at [s] |\n"
+        "|---|---|---|---|---|---|---|\n";
+  auto run_cell = [](const RunResult& r) {
+    return std::string(r.metrics.reached_goal > 0.5 ? "goal in " + fmt(r.metrics.time_to_goal_s, 1) + " s"
+                                                     : "TIMEOUT") +
+           ", min obst. " + fmt(r.metrics.min_obstacle_distance_m) + ", inter-agent " +
+           fmt(r.metrics.min_inter_agent_distance_m) + ", F_usr " + fmt(r.metrics.mean_user_force_n, 1) + " N" +
+           (r.collided ? ", COLLISION" : "");
+  };
+  for (const sim::Scene& sc : scenes) {
+    const Pair* pair = nullptr;
+    for (const Pair& p : pairs)
+      if (p.shared->scene == sc.index && (!pair || p.shared->seed < pair->shared->seed)) pair = &p;
+    if (!pair) continue;
+    md << "| " << sc.index << " | " << sim::to_string(sc.kind) << " | " << sc.description << " | "
+       << run_cell(*pair->baseline) << " | " << run_cell(*pair->shared) << " | " << fmt(pair->route_gap_m) << " | "
+       << (pair->shared->suggested_at_s >= 0 ? fmt(pair->shared->suggested_at_s, 1) : "never") << " |\n";
+  }
+  md << "\nPlots: `paired_<metric>.svg` (shared against baseline per pair), `scenes.svg` (paths).\n";
+  {
+    std::ofstream out(dir + "/table.md");
+    out << md.str();
+    if (!out) return "cannot write " + dir + "/table.md";
+  }
+  if (auto e = write_paired_plots(dir, pairs); !e.empty()) return e;
+  return write_scene_plot(dir, scenes, pairs);
+}
+
+}  // namespace flockxr::study

@@ -1,0 +1,57 @@
+#pragma once
+
+#include "paired_stats.hpp"
+#include "study_runner.hpp"
+
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+namespace flockxr::study {
+
+/// The largest distance from a point of either path to the other path's nearest point (the
+/// symmetric Hausdorff distance of the two sampled paths) [m]: how far apart two routes went.
+double route_gap_m(const std::vector<Eigen::Vector2d>& a, const std::vector<Eigen::Vector2d>& b);
+
+/// Routes farther apart than this took different ways round the obstacles [m].
+inline constexpr double kDifferentRouteM = 0.8;
+
+/// A baseline run and the shared run of the same group, scene and seed.
+struct Pair {
+  const RunResult* baseline = nullptr;
+  const RunResult* shared = nullptr;
+  double route_gap_m = 0.0;
+};
+
+/// Pairs the runs by (group, scene, seed); a run without its partner is left out.
+std::vector<Pair> pair_runs(const std::vector<RunResult>& runs);
+
+/// Which pairs a paired difference of metric `metric` (an index of experiment::kMetricNames)
+/// is over: distance, time and velocity only where both reached the goal (elsewhere they
+/// are cut at the time-out); the rest over every pair.
+bool counts_for(std::size_t metric, const Pair& pair);
+
+/// Mean paired difference shared - baseline of `metric` over `pairs` with its 95 % bootstrap
+/// interval, resampling scenes (seed `bootstrap_seed`).
+Interval paired_difference(const std::vector<Pair>& pairs, std::size_t metric, unsigned bootstrap_seed);
+
+/// Writes the family study's report into `dir`: runs.csv (every run), table.csv and
+/// table.md (per condition; paired differences with 95 % bootstrap intervals overall, per
+/// scene class and by route; per scene), paired_<metric>.svg (shared against baseline, a dot
+/// per scene and seed) and scenes.svg (every scene with both conditions' paths, first seed).
+/// `command` is printed in table.md. Returns an empty string or why a file could not be written.
+std::string write_family_report(const std::string& dir, const std::vector<sim::Scene>& scenes,
+                                const std::vector<RunResult>& runs, const std::string& command,
+                                unsigned bootstrap_seed);
+
+/// runs.csv's header and one run's line (shared with the sensitivity report).
+std::string runs_csv_header();
+std::string runs_csv_line(const RunResult& r, double route_gap);
+
+/// "%.*f" of v.
+std::string fmt(double v, int digits = 2);
+/// "mean [lo, hi]" of an interval.
+std::string fmt(const Interval& i, int digits = 2);
+
+}  // namespace flockxr::study

@@ -1,0 +1,71 @@
+#include "study_runner.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <mutex>
+#include <thread>
+
+namespace flockxr::study {
+
+RunResult fly(const Job& job) {
+  sim::PlanFollowingOperator person(job.person, job.scene.world, job.scene.start, job.scene.goal, job.scene.area_min,
+                                    job.scene.area_max);
+  experiment::MissionOptions options;
+  options.person = &person;
+  options.map_from_first_drone_only = job.map_from_first_drone_only;
+  const auto log = experiment::run_mission(job.scenario, job.condition, job.seed, options);
+
+  RunResult r;
+  r.group = job.group;
+  r.scene = job.scene.index;
+  r.kind = job.scene.kind;
+  r.condition = job.condition;
+  r.seed = job.seed;
+  r.metrics = experiment::compute_metrics(log);
+  r.collided = r.metrics.min_obstacle_distance_m < kCollisionDistanceM;
+  r.suggested_at_s = person.suggested_at_s();
+  r.plans = log.plans;
+  r.failed_plans = log.failed_plans;
+  double next = 0.0;
+  for (std::size_t k = 0; k < log.samples.size(); ++k) {
+    const auto& s = log.samples[k];
+    r.peak_user_force_n = std::max(r.peak_user_force_n, s.user_force_n);
+    if (s.user_force_n > 8.0 && k > 0) r.strained_s += s.t_s - log.samples[k - 1].t_s;
+    if (s.t_s + 1e-9 >= next) {
+      r.path.push_back(s.p_bar.head<2>());
+      next += 0.5;
+    }
+  }
+  if (!log.samples.empty()) r.path.push_back(log.samples.back().p_bar.head<2>());
+  return r;
+}
+
+std::vector<RunResult> fly_all(const std::vector<Job>& jobs, unsigned workers, const std::string& label) {
+  std::vector<RunResult> results(jobs.size());
+  std::atomic<std::size_t> next{0};
+  std::mutex progress;
+  std::size_t done = 0, failed = 0, collided = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  auto work = [&] {
+    for (std::size_t i = next++; i < jobs.size(); i = next++) {
+      results[i] = fly(jobs[i]);
+      const std::lock_guard<std::mutex> lock(progress);
+      ++done;
+      failed += results[i].metrics.reached_goal < 0.5;
+      collided += results[i].collided;
+      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const double left = elapsed / static_cast<double>(done) * static_cast<double>(jobs.size() - done);
+      std::fprintf(stderr, "\r%s: %zu/%zu runs, %zu did not reach the goal, %zu collided, %.0f s, about %.0f s left   ",
+                   label.c_str(), done, jobs.size(), failed, collided, elapsed, left);
+      std::fflush(stderr);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned w = 0; w < std::max(1u, workers); ++w) pool.emplace_back(work);
+  for (auto& t : pool) t.join();
+  std::fprintf(stderr, "\n");
+  return results;
+}
+
+}  // namespace flockxr::study

@@ -1,0 +1,55 @@
+#pragma once
+
+#include "metrics.hpp"
+#include "mission.hpp"
+#include "sim/core/plan_following_operator.hpp"
+#include "sim/core/scene_family.hpp"
+#include "sim/scenario/scenario.hpp"
+
+#include <Eigen/Core>
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace flockxr::study {
+
+/// A drone centre closer than this to the true surface is a collision [m].
+inline constexpr double kCollisionDistanceM = 0.15;
+
+/// One run to fly: a scenario in a scene, the operator model's parameters, a condition and a seed.
+struct Job {
+  std::string group;  ///< what the run belongs to (a sensitivity row, or "family")
+  sim::Scene scene;
+  sim::Scenario scenario;
+  sim::PlanFollowingOperatorConfig person;
+  experiment::Condition condition = experiment::Condition::kShared;
+  unsigned seed = 1;
+  bool map_from_first_drone_only = false;
+};
+
+/// What a study keeps of a run.
+struct RunResult {
+  std::string group;
+  std::size_t scene = 0;
+  sim::SceneClass kind = sim::SceneClass::kTwoColumns;
+  experiment::Condition condition = experiment::Condition::kShared;
+  unsigned seed = 1;
+  experiment::Metrics metrics;
+  bool collided = false;        ///< min obstacle distance below kCollisionDistanceM
+  double suggested_at_s = -1.0;  ///< when the operator suggested the safer route; < 0: never
+  std::size_t plans = 0, failed_plans = 0;
+  std::vector<Eigen::Vector2d> path;  ///< the barycentre every 0.5 s [m]
+  double peak_user_force_n = 0.0;
+  /// Time with |F_usr| above 8 N [s]: how long the operator strained against the team.
+  double strained_s = 0.0;
+};
+
+/// Flies one job (a PlanFollowingOperator on the job's scene, run_mission, the metrics).
+RunResult fly(const Job& job);
+
+/// Flies every job on `workers` threads (>= 1), printing a progress line on stderr prefixed
+/// with `label`; results in the jobs' order, the same for any number of workers.
+std::vector<RunResult> fly_all(const std::vector<Job>& jobs, unsigned workers, const std::string& label);
+
+}  // namespace flockxr::study

@@ -168,7 +168,7 @@ std::string write_scene_plot(const std::string& dir, const std::vector<sim::Scen
   const std::size_t cols = 5, rows = (scenes.size() + cols - 1) / cols;
   const double w = 260, h = 230;
   plot::Figure fig(cols * (w + 60) + 40, rows * (h + 70) + 60,
-                   "Scenes and barycentre paths, first seed: baseline (blue), shared (red); marker suggestion (orange)");
+                   "Scenes and barycentre paths, first seed: baseline (blue), shared (red); the operator's safer route and suggestion (orange)");
   for (std::size_t i = 0; i < scenes.size(); ++i) {
     const sim::Scene& s = scenes[i];
     const Pair* pair = nullptr;
@@ -184,11 +184,20 @@ std::string write_scene_plot(const std::string& dir, const std::vector<sim::Scen
     auto& panel = fig.add(plot::Panel(50 + static_cast<double>(i % cols) * (w + 60), 60 + static_cast<double>(i / cols) * (h + 70),
                                       w, h, title, Eigen::Vector2d(centre.x() - half, centre.x() + half),
                                       Eigen::Vector2d(centre.y() - half * h / w, centre.y() + half * h / w), "x [m]", "y [m]"));
-    for (const auto& b : s.world.boxes()) panel.rect(b.min.head<2>(), b.max.head<2>(), "#999999");
-    for (const auto& c : s.world.cylinders()) panel.circle(c.center_xy, c.radius_m, "#999999");
+    const Eigen::Vector2d view_min(centre.x() - half, centre.y() - half * h / w),
+        view_max(centre.x() + half, centre.y() + half * h / w);
+    for (const auto& b : s.world.boxes()) {
+      const Eigen::Vector2d lo = b.min.head<2>().cwiseMax(view_min), hi = b.max.head<2>().cwiseMin(view_max);
+      if ((hi - lo).minCoeff() > 0.0) panel.rect(lo, hi, "#999999");
+    }
+    for (const auto& c : s.world.cylinders())
+      if ((c.center_xy.array() > view_min.array()).all() && (c.center_xy.array() < view_max.array()).all())
+        panel.circle(c.center_xy, c.radius_m, "#999999");
     if (pair) {
+      panel.polyline(pair->shared->safer_route, "#ff7f0e", 1.0);
       panel.polyline(pair->baseline->path, "#1f77b4", 1.5);
       panel.polyline(pair->shared->path, "#d62728", 1.5);
+      if (pair->shared->suggestion) panel.dot(*pair->shared->suggestion, "#ff7f0e");
     }
     panel.dot(s.start.head<2>(), "#000000");
     panel.dot(s.goal.head<2>(), "#2ca02c");

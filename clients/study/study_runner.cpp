@@ -25,6 +25,8 @@ RunResult fly(const Job& job) {
   r.metrics = experiment::compute_metrics(log);
   r.collided = r.metrics.min_obstacle_distance_m < kCollisionDistanceM;
   r.suggested_at_s = person.suggested_at_s();
+  if (person.safer_route()) r.safer_route = person.safer_route()->points;
+  if (person.suggestion()) r.suggestion = person.suggestion()->head<2>();
   r.plans = log.plans;
   r.failed_plans = log.failed_plans;
   double next = 0.0;

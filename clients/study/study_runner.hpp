@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,8 @@ struct RunResult {
   double suggested_at_s = -1.0;  ///< when the operator suggested the safer route; < 0: never
   std::size_t plans = 0, failed_plans = 0;
   std::vector<Eigen::Vector2d> path;  ///< the barycentre every 0.5 s [m]
+  std::vector<Eigen::Vector2d> safer_route;  ///< the operator's safer route (corners) [m]
+  std::optional<Eigen::Vector2d> suggestion;  ///< where the operator sent the marker to suggest it [m]
   double peak_user_force_n = 0.0;
   /// Time with |F_usr| above 8 N [s]: how long the operator strained against the team.
   double strained_s = 0.0;

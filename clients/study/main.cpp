@@ -10,7 +10,12 @@
 
 #include <CLI/CLI.hpp>
 
+#include <array>
+#include <cctype>
 #include <chrono>
+#include <fstream>
+#include <map>
+#include <sstream>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -58,6 +63,62 @@ int check(const std::vector<study::RunResult>& runs, double min_success) {
   return status;
 }
 
+/// Reads flockxr-experiment's runs.csv and prints the paired differences shared - baseline
+/// per seed of the six Table II metrics with their 95 % bootstrap intervals (seeds resampled).
+int paired_experiment_runs(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) {
+    std::cerr << "flockxr-study: cannot open " << path << "\n";
+    return 2;
+  }
+  std::string line;
+  std::getline(in, line);
+  if (line.rfind("condition,seed,distance_traveled_m,time_to_goal_s,mean_velocity_mps,min_obstacle_distance_m,"
+                 "min_inter_agent_distance_m,mean_user_force_n", 0) != 0) {
+    std::cerr << "flockxr-study: " << path << " is not flockxr-experiment's runs.csv (header: " << line << ")\n";
+    return 2;
+  }
+  std::map<unsigned, std::array<std::array<double, 6>, 2>> by_seed;
+  std::map<unsigned, int> seen;
+  for (int row = 2; std::getline(in, line); ++row) {
+    std::stringstream fields(line);
+    std::string condition, cell;
+    std::getline(fields, condition, ',');
+    std::getline(fields, cell, ',');
+    unsigned seed = 0;
+    std::array<double, 6> v{};
+    try {
+      seed = static_cast<unsigned>(std::stoul(cell));
+      for (double& x : v) {
+        std::getline(fields, cell, ',');
+        x = std::stod(cell);
+      }
+    } catch (const std::exception&) {
+      std::cerr << "flockxr-study: " << path << " line " << row << ": expected numbers\n";
+      return 2;
+    }
+    if (condition != "baseline" && condition != "shared") {
+      std::cerr << "flockxr-study: " << path << " line " << row << ": unknown condition " << condition << "\n";
+      return 2;
+    }
+    by_seed[seed][condition == "shared"] = v;
+    seen[seed] |= condition == "shared" ? 2 : 1;
+  }
+  std::printf("paired differences shared - baseline over the seeds of %s: mean [95 %% bootstrap interval]\n", path.c_str());
+  for (std::size_t m = 0; m < 6; ++m) {
+    std::vector<double> d;
+    std::vector<std::size_t> cluster;
+    for (const auto& [seed, v] : by_seed) {
+      if (seen[seed] != 3) continue;
+      d.push_back(v[1][m] - v[0][m]);
+      cluster.push_back(seed);
+    }
+    const auto i = study::bootstrap_mean(d, cluster, 1 + static_cast<unsigned>(m));
+    std::printf("  %-28s %s  (%zu seeds)\n", experiment::kMetricNames[m], study::fmt(i, 3).c_str(), i.n);
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -66,22 +127,31 @@ int main(int argc, char** argv) {
   std::string out_dir, scenario_path = FLOCKXR_DEFAULT_SCENARIO;
   int scenes = 0, seeds = 3, family_seed = 1;
   unsigned jobs = std::max(2u, std::thread::hardware_concurrency());
-  bool sensitivity = false;
+  bool sensitivity = false, trace = false;
   double min_success = 0.0;
-  app.add_option("--out", out_dir, "Directory for the report")->required();
+  std::string paired_runs;
+  app.add_option("--out", out_dir, "Directory for the report (required unless --paired-runs)");
   app.add_option("--scenario", scenario_path, "Base scenario: every parameter, the team and the operator's script")
       ->capture_default_str();
   app.add_option("--family", scenes, "Scenes of the family to fly (0: none)")->check(CLI::Range(0, 1000));
   app.add_option("--seeds", seeds, "Seeds per scene and condition")->check(CLI::Range(1, 100))->capture_default_str();
   app.add_option("--family-seed", family_seed, "Seed that draws the family")->check(CLI::Range(0, 1 << 30))->capture_default_str();
   app.add_option("--jobs", jobs, "Runs flown at once")->check(CLI::Range(1, 64))->capture_default_str();
+  app.add_flag("--trace", trace, "Also write DIR/traces/<group>_<scene>_<condition>_<seed>.csv with every sample");
   app.add_flag("--sensitivity", sensitivity, "Also fly the sensitivity table on the scenario's own scene");
   app.add_option("--min-success", min_success,
                  "Exit 3 when a condition of the family reaches the goal in fewer than this share of runs, or any run collides")
       ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--paired-runs", paired_runs,
+                 "Instead: print the paired differences with intervals of flockxr-experiment's runs.csv");
   CLI11_PARSE(app, argc, argv);
+  if (!paired_runs.empty()) return paired_experiment_runs(paired_runs);
   if (scenes == 0 && !sensitivity) {
     std::cerr << "flockxr-study: nothing to do: give --family N and/or --sensitivity\n";
+    return 2;
+  }
+  if (out_dir.empty()) {
+    std::cerr << "flockxr-study: --out DIR is required\n";
     return 2;
   }
 
@@ -97,6 +167,30 @@ int main(int argc, char** argv) {
     std::cerr << "flockxr-study: cannot create " << out_dir << ": " << ec.message() << "\n";
     return 2;
   }
+  if (trace) std::filesystem::create_directories(out_dir + "/traces", ec);
+  if (ec) {
+    std::cerr << "flockxr-study: cannot create " << out_dir << "/traces: " << ec.message() << "\n";
+    return 2;
+  }
+  // Names each job's trace file when traces are wanted.
+  const auto name_traces = [&](std::vector<study::Job>& list) {
+    if (!trace) return;
+    for (auto& j : list) {
+      std::string group = j.group;
+      for (char& ch : group)
+        if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+      j.trace_path = out_dir + "/traces/" + group + "_" + std::to_string(j.scene.index) + "_" +
+                     experiment::to_string(j.condition) + "_" + std::to_string(j.seed) + ".csv";
+    }
+  };
+  const auto trace_errors = [](const std::vector<study::RunResult>& runs) {
+    for (const auto& r : runs)
+      if (!r.error.empty()) {
+        std::cerr << "flockxr-study: " << r.error << "\n";
+        return true;
+      }
+    return false;
+  };
   const std::string command = command_line(argc, argv);
   const auto t0 = std::chrono::steady_clock::now();
   int status = 0;
@@ -116,8 +210,10 @@ int main(int argc, char** argv) {
     for (const auto& scene : family.scenes)
       for (int seed = 1; seed <= seeds; ++seed)
         for (const auto c : {experiment::Condition::kBaseline, experiment::Condition::kShared})
-          list.push_back({"family", scene, study::scene_scenario(base, scene), person, c, static_cast<unsigned>(seed), false});
+          list.push_back({"family", scene, study::scene_scenario(base, scene), person, c, static_cast<unsigned>(seed), false, ""});
+    name_traces(list);
     const auto runs = study::fly_all(list, jobs, "family");
+    if (trace_errors(runs)) return 1;
     if (auto e = study::write_family_report(out_dir, family.scenes, runs, command, 1); !e.empty()) {
       std::cerr << "flockxr-study: " << e << "\n";
       return 1;
@@ -127,7 +223,10 @@ int main(int argc, char** argv) {
   }
   if (sensitivity) {
     const auto variants = study::paper_variants();
-    const auto runs = study::fly_all(study::sensitivity_jobs(base, variants, static_cast<unsigned>(seeds)), jobs, "sensitivity");
+    auto list = study::sensitivity_jobs(base, variants, static_cast<unsigned>(seeds));
+    name_traces(list);
+    const auto runs = study::fly_all(list, jobs, "sensitivity");
+    if (trace_errors(runs)) return 1;
     if (auto e = study::write_sensitivity_report(out_dir, variants, runs, command); !e.empty()) {
       std::cerr << "flockxr-study: " << e << "\n";
       return 1;

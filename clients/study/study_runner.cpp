@@ -1,5 +1,7 @@
 #include "study_runner.hpp"
 
+#include "report.hpp"
+
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -17,6 +19,7 @@ RunResult fly(const Job& job) {
   const auto log = experiment::run_mission(job.scenario, job.condition, job.seed, options);
 
   RunResult r;
+  if (!job.trace_path.empty()) r.error = experiment::write_trace(job.trace_path, log);
   r.group = job.group;
   r.scene = job.scene.index;
   r.kind = job.scene.kind;

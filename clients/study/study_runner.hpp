@@ -27,6 +27,7 @@ struct Job {
   experiment::Condition condition = experiment::Condition::kShared;
   unsigned seed = 1;
   bool map_from_first_drone_only = false;
+  std::string trace_path;  ///< when set, every sample of the run is written there (experiment::write_trace)
 };
 
 /// What a study keeps of a run.
@@ -46,6 +47,7 @@ struct RunResult {
   double peak_user_force_n = 0.0;
   /// Time with |F_usr| above 8 N [s]: how long the operator strained against the team.
   double strained_s = 0.0;
+  std::string error;  ///< why the trace could not be written, or empty
 };
 
 /// Flies one job (a PlanFollowingOperator on the job's scene, run_mission, the metrics).

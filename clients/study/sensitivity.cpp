@@ -16,7 +16,7 @@ using Op = sim::PlanFollowingOperatorConfig;
 /// eq. 3's F_s, on the migration point and in the planner's J_c alike (one profile).
 void set_proximity_force(Scn& s, double f_s) {
   s.control.repulsion.max_force_n = f_s;
-  s.planner.proximity_force_n = f_s;
+  s.planner.proximity.max_force_n = f_s;
 }
 
 /// The paper's two columns with a gap of `width` [m] centred where the paper's is (y = -0.1).

@@ -58,7 +58,7 @@ std::vector<Variant> paper_variants() {
   add("lead 2.0 / leash 2.5", "a longer hand", [](Scn&, Op& o, bool&) { o.lead_m = 2.0, o.leash_m = 2.5; });
   add("Kp 3", "pull gain halved (Kd 0.5)", [](Scn& s, Op&, bool&) { s.control.user.kp_n_per_m = 3, s.control.user.kd_n_s_per_m = 0.5; });
   add("Kp 10", "pull gain 10 N/m (Kd 1.7)", [](Scn& s, Op&, bool&) { s.control.user.kp_n_per_m = 10, s.control.user.kd_n_s_per_m = 1.7; });
-  add("rho_usr 3.5", "the paper's product rho_usr x |F_usr| (35 x 0.38 N) at our ~4 N pull",
+  add("rho_usr 3.5", "the paper's product rho_usr x abs(F_usr) (35 x 0.38 N) at our ~4 N pull",
       [](Scn& s, Op&, bool&) { s.planner.rho_usr = 3.5; });
   add("rho_usr 10", "J_usr weighed less", [](Scn& s, Op&, bool&) { s.planner.rho_usr = 10; });
   add("rho_usr 100", "J_usr weighed more", [](Scn& s, Op&, bool&) { s.planner.rho_usr = 100; });
@@ -69,7 +69,7 @@ std::vector<Variant> paper_variants() {
   add("gap 2.4", "the columns 2.4 m apart (wider than the safer route needs)", [](Scn& s, Op&, bool&) { set_gap(s, 2.4); });
   add("paper pull 0.4 N", "the paper's force scale by the pull alone: Kp 0.8, Kd 0.15 N s/m, F_s 25 N",
       [](Scn& s, Op&, bool&) { s.control.user.kp_n_per_m = 0.8, s.control.user.kd_n_s_per_m = 0.15; });
-  add("paper force scale", "every force of the loop / 12 (Kp 0.5, F_s 2.1 N, M, D, K / 12): |F_usr| ~0.4 N, J_usr at the paper's product",
+  add("paper force scale", "every force of the loop / 12 (Kp 0.5, F_s 2.1 N, M, D, K / 12): abs(F_usr) ~0.4 N, J_usr at the paper's product",
       [](Scn& s, Op&, bool&) { scale_forces(s, 1.0 / 12.0); });
   add("map of A_0 only", "the paper's perception: only drone A_0's camera fills the map",
       [](Scn&, Op&, bool& a0) { a0 = true; });

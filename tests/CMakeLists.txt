@@ -19,7 +19,7 @@ add_executable(flockxr_control_tests admittance/admittance_test.cpp team/team_te
 target_link_libraries(flockxr_control_tests PRIVATE flockxr::admittance flockxr::team flockxr_doctest_main flockxr::options)
 doctest_discover_tests(flockxr_control_tests TEST_PREFIX "control: ")
 
-add_executable(flockxr_sim_tests sim/sim_test.cpp)
+add_executable(flockxr_sim_tests sim/sim_test.cpp sim/scene_family_test.cpp sim/plan_following_operator_test.cpp)
 target_compile_definitions(flockxr_sim_tests PRIVATE FLOCKXR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(flockxr_sim_tests PRIVATE flockxr::sim flockxr::scenario flockxr_doctest_main flockxr::options)
 doctest_discover_tests(flockxr_sim_tests TEST_PREFIX "sim: ")
@@ -188,3 +188,13 @@ doctest_discover_tests(flockxr_client_tests TEST_PREFIX "client: ")
 # such a test would never run.
 add_test(NAME "lint: no doctest test name holds a semicolon (ctest would run nothing for it)"
          COMMAND sh -c "! grep -rnE 'TEST_CASE\\(\"[^\"]*;' '${CMAKE_CURRENT_SOURCE_DIR}'")
+
+# The scene family study: its statistics and pairing (doctest), and a small family flown
+# end to end as the method's bar (8 scenes x 2 conditions x 1 seed; about 10-20 s on 2 idle cores).
+add_executable(flockxr_study_tests study/paired_stats_test.cpp)
+target_link_libraries(flockxr_study_tests PRIVATE flockxr_study_core flockxr_doctest_main flockxr::options)
+doctest_discover_tests(flockxr_study_tests TEST_PREFIX "study: ")
+add_test(NAME "study: both conditions reach the goal on 95 % of a small scene family with no collision"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study/study_family_test.sh $<TARGET_FILE:flockxr-study>)
+set_tests_properties("study: both conditions reach the goal on 95 % of a small scene family with no collision"
+                     PROPERTIES TIMEOUT 600)

@@ -34,7 +34,7 @@ Eigen::Isometry3d body_pose(const sim::DroneState& d) {
 
 }  // namespace
 
-RunLog run_mission(const sim::Scenario& sc, Condition condition, unsigned seed) {
+RunLog run_mission(const sim::Scenario& sc, Condition condition, unsigned seed, const MissionOptions& options) {
   RunLog log;
   log.condition = condition;
   log.seed = seed;
@@ -46,7 +46,8 @@ RunLog run_mission(const sim::Scenario& sc, Condition condition, unsigned seed) 
   map::OccupancyMap map(sc.map);
   // The server's loop: the same round, its plans and its local copy of the map answered at once.
   team::ControlRound round(sim::round_config(sc));
-  sim::ScriptedOperator person(sc.operator_script);
+  sim::ScriptedOperator scripted(sc.operator_script);
+  sim::MarkerOperator& person = options.person ? *options.person : scripted;
   const sim::DepthSensor sensor(sc.sensor);
   std::mt19937 rng(seed);
 
@@ -68,6 +69,7 @@ RunLog run_mission(const sim::Scenario& sc, Condition condition, unsigned seed) 
       round.report(i, team::DroneOdometry{drones[i].p, drones[i].v, drones[i].yaw_rad}, sim_s);
     if (sim_s + 1e-9 >= next_cloud) {
       for (const auto& d : drones) {
+        if (options.map_from_first_drone_only && &d != &drones.front()) break;
         const auto T = body_pose(d);
         map.insert_cloud(sensor.scan(sc.world, T, rng), T);
       }

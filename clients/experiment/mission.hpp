@@ -1,5 +1,6 @@
 #pragma once
 
+#include "sim/core/marker_operator.hpp"
 #include "sim/scenario/scenario.hpp"
 
 #include <Eigen/Core>
@@ -40,6 +41,15 @@ struct RunLog {
   double plan_ms_total = 0.0;
 };
 
+/// What a study varies in a run besides the scenario.
+struct MissionOptions {
+  /// The operator moving the marker; null: the scenario's scripted operator. Not owned.
+  sim::MarkerOperator* person = nullptr;
+  /// Only the first drone's depth camera fills the map (the paper's perception, A_0), not
+  /// every drone's (the fused map).
+  bool map_from_first_drone_only = false;
+};
+
 /// Runs the scenario closed-loop, faster than real time: simulated drones with depth sensors
 /// fill the map (which starts empty), and the server's own control round
 /// (team::ControlRound, as the team actor drives it) turns the scripted operator's marker and
@@ -48,6 +58,6 @@ struct RunLog {
 /// control (every drone below 0.05 m/s, 1-10 s); the run's clock and samples start when the
 /// operator takes control, where a client's measurement through the server starts. Deterministic for a seed while no plan hits the planner's
 /// max_time_ms (a loaded machine can make a search stop earlier).
-RunLog run_mission(const sim::Scenario& scenario, Condition condition, unsigned seed);
+RunLog run_mission(const sim::Scenario& scenario, Condition condition, unsigned seed, const MissionOptions& options = {});
 
 }  // namespace flockxr::experiment

@@ -33,3 +33,5 @@ function(flockxr_find_caf)
   set_target_properties(caf::io PROPERTIES IMPORTED_LOCATION ${CAF_IO_LIBRARY}
     INTERFACE_LINK_LIBRARIES caf::core)
 endfunction()
+
+include(${CMAKE_CURRENT_LIST_DIR}/FlockxrSanitizers.cmake)

@@ -120,3 +120,24 @@ endif()
 add_executable(flockxr_client_tests clients/run_recorder_test.cpp)
 target_link_libraries(flockxr_client_tests PRIVATE flockxr_run_recorder flockxr_doctest_main flockxr::options)
 doctest_discover_tests(flockxr_client_tests TEST_PREFIX "client: ")
+
+# libFuzzer targets, in their own build (scripts/fuzz.sh configures build-fuzz/ with clang).
+if(FLOCKXR_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()
+
+# The fuzz and sanitizer suites build directories of their own (build-fuzz/, build-asan/,
+# build-tsan/) and run alone (RUN_SERIAL): their builds take both cores, and the timed process
+# tests must not share the machine with them. Costs: docs/RELIABILITY.md.
+if(FLOCKXR_FUZZ_TESTS)
+  add_test(NAME "fuzz: each fuzzer runs 30 s on its corpus without a crash"
+           COMMAND ${PROJECT_SOURCE_DIR}/scripts/fuzz.sh 30)
+  set_tests_properties("fuzz: each fuzzer runs 30 s on its corpus without a crash"
+    PROPERTIES LABELS fuzz RUN_SERIAL TRUE TIMEOUT 2400)
+endif()
+if(FLOCKXR_SANITIZER_TESTS)
+  add_test(NAME "sanitize: unit, actor and loopback tests under ASan+UBSan, actor tests under TSan"
+           COMMAND ${PROJECT_SOURCE_DIR}/scripts/sanitize.sh)
+  set_tests_properties("sanitize: unit, actor and loopback tests under ASan+UBSan, actor tests under TSan"
+    PROPERTIES LABELS sanitize RUN_SERIAL TRUE TIMEOUT 3600)
+endif()

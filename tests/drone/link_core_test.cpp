@@ -88,6 +88,17 @@ TEST_CASE("a cloud with padding and extra fields decodes (point_step 16, intensi
   CHECK((*r.points)[1] == Eigen::Vector3f(0.5f, -0.5f, 1.f));
 }
 
+TEST_CASE("a cloud of zero width in 2^32 - 1 rows is empty, without walking its rows (found by the DDS fuzzer)") {
+  const auto fields = drone::xyz_fields();
+  const std::vector<std::uint8_t> no_data;
+  auto v = xyz_view(no_data, 0, fields);
+  v.height = 0xFFFFFFFFu;
+  const auto r = drone::decode_cloud(v, {});
+  REQUIRE(r.points);
+  CHECK(r.points->empty());
+  CHECK(r.dropped_non_finite == 0);
+}
+
 TEST_CASE("malformed clouds are refused: sizes, layout, endianness, too many points") {
   std::vector<Eigen::Vector3f> pts(10, Eigen::Vector3f::Ones());
   auto data = drone::encode_cloud_data(pts);

@@ -150,6 +150,9 @@ TEST_CASE("scenario errors name the key and the reason") {
   CHECK(r.error.find("inside an obstacle") != std::string::npos);
   r = parse_scenario("goal: [1, 2, 3]\ndrones: [{position: [0, 0, 1]}]\nplanner: {input_levels: 4}\n");
   CHECK(r.error.find("input_levels") != std::string::npos);
+  // 65536 x 65536 pixels overflowed int (undefined; wraps to 0 and passed): UBSan in the scenario fuzz target.
+  r = parse_scenario("goal: [1, 2, 3]\ndrones: [{position: [0, 0, 1]}]\nsensor: {width_px: 65536, height_px: 65536}\n");
+  CHECK(r.error.find("sensor.width_px: resolution must be positive and at most 1e6 pixels") != std::string::npos);
   r = parse_scenario("goal: [1, 2, 3\n");
   CHECK_FALSE(r.error.empty());
   CHECK(load_scenario("/nonexistent.yaml").error.find("cannot be opened") != std::string::npos);

@@ -94,7 +94,9 @@ CloudResult decode_cloud(const PointCloudView& cloud, const LinkLimits& limits) 
   }
   std::vector<Eigen::Vector3f> points;
   points.reserve(static_cast<std::size_t>(n));
-  for (std::uint32_t r = 0; r < cloud.height; ++r) {
+  // Rows without points hold nothing to read: never walk them (height may be 2^32 - 1).
+  const std::uint32_t rows = cloud.width == 0 ? 0 : cloud.height;
+  for (std::uint32_t r = 0; r < rows; ++r) {
     const std::uint8_t* row = cloud.data.data() + std::size_t{r} * cloud.row_step;
     for (std::uint32_t c = 0; c < cloud.width; ++c) {
       const std::uint8_t* point = row + std::size_t{c} * cloud.point_step;

@@ -7,6 +7,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -209,7 +210,7 @@ void read_sensor(Section s, DepthSensorConfig& c) {
   s.read("range_noise_m", c.range_noise_m);
   s.read("report_misses_at_max_range", c.report_misses_at_max_range);
   s.read("rate_hz", c.rate_hz);
-  if (c.width_px <= 0 || c.height_px <= 0 || c.width_px * c.height_px > 1'000'000)
+  if (c.width_px <= 0 || c.height_px <= 0 || std::int64_t{c.width_px} * c.height_px > 1'000'000)
     s.fail("width_px", "resolution must be positive and at most 1e6 pixels");
   require_positive(s, "max_range_m", c.max_range_m);
   require_positive(s, "rate_hz", c.rate_hz);

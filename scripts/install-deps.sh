@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs FlockXR's Debian 12 build and test dependencies: Debian packages with apt-get
-# (Chromium for the browser tests among them), then the web client's npm packages with
-# `npm ci` from webxr/package-lock.json. Quiet and quick when everything is installed.
+# (Chromium for the browser tests, clang and its sanitizer runtimes for the fuzzers among
+# them), then the web client's npm packages with `npm ci` from webxr/package-lock.json.
+# Quiet and quick when everything is installed.
 # Needs root (or sudo) for apt-get.
 set -euo pipefail
 
@@ -13,6 +14,7 @@ packages=(
   libcaf-dev libboost1.81-dev libssl-dev
   cyclonedds-dev cyclonedds-tools
   doctest-dev libbenchmark-dev
+  clang libclang-rt-14-dev
   chromium
 )
 # Node.js 20 and npm come with the machine; Debian's own (Node 18) only when there is none.

@@ -32,15 +32,17 @@ class CdrSample {
 
   /// Reads `cdr` (4-byte encapsulation header, then the body); false where Cyclone refuses
   /// the sample: an unknown or non-plain encoding, padding longer than the body, a body that
-  /// fails normalization.
-  bool read(std::span<const std::uint8_t> cdr) {
+  /// fails normalization. XCDR2 only with `xcdr2`: Cyclone 0.10.2's normalization misjudges
+  /// 64-bit arrays in XCDR2 (fixed upstream after 0.10.2, eclipse-cyclonedds PR #1559), and
+  /// dds_stream_read then reads past the sample; docs/RELIABILITY.md.
+  bool read(std::span<const std::uint8_t> cdr, bool xcdr2) {
     if (cdr.size() < 4) return false;
     const unsigned identifier = (unsigned{cdr[0]} << 8) | cdr[1];
     const unsigned options = (unsigned{cdr[2]} << 8) | cdr[3];
     // Plain CDR only (the link's types are @final): 0x0000/0x0001 XCDR1, 0x0006/0x0007 XCDR2.
     std::uint32_t xcdr_version = 0;
     if (identifier == 0x0000 || identifier == 0x0001) xcdr_version = 1;
-    else if (identifier == 0x0006 || identifier == 0x0007) xcdr_version = 2;
+    else if (xcdr2 && (identifier == 0x0006 || identifier == 0x0007)) xcdr_version = 2;
     else return false;
     const bool little_endian = (identifier & 1u) != 0;
     const std::size_t padding = options & 3u;

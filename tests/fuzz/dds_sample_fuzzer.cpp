@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <span>
+#include <string_view>
 #include <vector>
 
 using namespace flockxr;
@@ -43,10 +44,14 @@ void command(const dds::CommandMsg& m) {
   if (got.command && !(got.command->p.allFinite() && got.command->v.allFinite() && got.command->a.allFinite())) std::abort();
 }
 
+// XCDR2 samples reach a known bug of Cyclone 0.10.2 (cdr_sample.hpp) that FlockXR cannot fix;
+// FLOCKXR_FUZZ_XCDR2=1 lets them through, to replay tests/fuzz/upstream/.
+const bool kXcdr2 = std::getenv("FLOCKXR_FUZZ_XCDR2") != nullptr && std::string_view(std::getenv("FLOCKXR_FUZZ_XCDR2")) == "1";
+
 template <typename Msg>
 void run(std::span<const std::uint8_t> cdr, const dds_topic_descriptor_t& type, void (*check)(const Msg&)) {
   fuzz::CdrSample sample(type);
-  if (sample.read(cdr)) check(sample.as<Msg>());
+  if (sample.read(cdr, kXcdr2)) check(sample.as<Msg>());
 }
 
 }  // namespace

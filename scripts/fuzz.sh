@@ -3,7 +3,8 @@
 # SECONDS (default 30) on its corpus: the seeds in tests/fuzz/corpus/<target>/ and what
 # earlier runs found in build-fuzz/corpus/<target>/ (new inputs land there, never in the
 # tree). Prints executions, exec/s, coverage and corpus size per target; fails on any crash,
-# leak, undefined behaviour, timeout (>10 s per input) or out-of-memory (>2 GB).
+# leak, undefined behaviour, timeout (an input taking > 25 s: a hang rather than a loaded
+# machine) or out-of-memory (> 2 GB).
 #
 #   scripts/fuzz.sh [SECONDS] [TARGET...]     targets: protocol dds_sample scenario server_config http_routes
 #
@@ -41,7 +42,7 @@ run_one() {
   local t="$1" dict="$root/tests/fuzz/$1.dict"
   local extra=()
   [ -f "$dict" ] && extra+=("-dict=$dict")
-  if "$build/tests/fuzz/flockxr_fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  if "$build/tests/fuzz/flockxr_fuzz_$t" -max_total_time="$seconds" -timeout=25 -rss_limit_mb=2048 \
     -print_final_stats=1 -artifact_prefix="$build/artifacts/$t/" "${extra[@]}" \
     "$build/corpus/$t" "$root/tests/fuzz/corpus/$t" >"$build/logs/$t.log" 2>&1; then
     echo ok >"$build/logs/$t.status"

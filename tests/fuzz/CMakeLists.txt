@@ -11,9 +11,17 @@ endfunction()
 flockxr_add_fuzzer(protocol flockxr::protocol)
 flockxr_add_fuzzer(dds_sample flockxr::dds)
 flockxr_add_fuzzer(scenario flockxr::scenario)
-flockxr_add_fuzzer(server_config flockxr_server_config)
+# The server's loader and router are built from their own sources, without the libraries
+# they sit in (flockxr_server_config, flockxr_net): those would bring the Beast and CAF
+# translation units, the slowest of the build, into the fuzz build for code never fuzzed.
+find_package(yaml-cpp REQUIRED)
+flockxr_add_fuzzer(server_config flockxr::scenario flockxr::drone yaml-cpp)
+target_sources(flockxr_fuzz_server_config PRIVATE ${PROJECT_SOURCE_DIR}/server/config/server_config.cpp)
+target_include_directories(flockxr_fuzz_server_config PRIVATE ${PROJECT_SOURCE_DIR}/server ${PROJECT_SOURCE_DIR}/actors)
 target_compile_definitions(flockxr_fuzz_server_config PRIVATE FLOCKXR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-flockxr_add_fuzzer(http_routes flockxr_net)
+flockxr_add_fuzzer(http_routes)
+target_sources(flockxr_fuzz_http_routes PRIVATE ${PROJECT_SOURCE_DIR}/server/net/http_routes.cpp)
+target_include_directories(flockxr_fuzz_http_routes PRIVATE ${PROJECT_SOURCE_DIR}/server)
 
 # Writes the binary seeds (protocol/, dds_sample/) with the project's encoders.
 add_executable(flockxr_fuzz_seeds seed_writer.cpp)

@@ -26,9 +26,10 @@ if ! command -v clang++ >/dev/null; then
   exit 1
 fi
 
-# -O1 -g without NDEBUG: the assertions of flatbuffers and Eigen stay on while fuzzing.
+# -O1 -g1 (line tables for the reports) without NDEBUG: the assertions of flatbuffers and
+# Eigen stay on while fuzzing.
 cmake -S "$root" -B "$build" -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
-  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g" \
+  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1" \
   -DFLOCKXR_BUILD_FUZZERS=ON -DFLOCKXR_BUILD_WEB=OFF -DFLOCKXR_BUILD_BROWSER_TESTS=OFF -DFLOCKXR_BUILD_BENCH=OFF \
   -DFLOCKXR_FUZZ_TESTS=OFF -DFLOCKXR_SANITIZER_TESTS=OFF >/dev/null
 cmake --build "$build" -j "$jobs" --target "${targets[@]/#/flockxr_fuzz_}"

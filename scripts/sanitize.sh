@@ -4,7 +4,8 @@
 #         processes) with AddressSanitizer + UndefinedBehaviorSanitizer (also leaks), build-asan/
 #   tsan  the actor tests (the test coordinator and the real scheduler) with ThreadSanitizer,
 #         build-tsan/
-# Builds only what those tests need (gcc, -O1 -g, assertions on) and fails on the first report.
+# Builds only what those tests need (gcc, -O1 -g1: line tables for the reports, assertions
+# on) and fails on the first report.
 # What is suppressed, and why, is in tests/sanitizers/*.supp. Prints each phase's seconds.
 #
 #   scripts/sanitize.sh [asan] [tsan]      (default: both)
@@ -17,17 +18,17 @@ suites=("$@")
 jobs="${FLOCKXR_JOBS:-$(nproc)}"
 supp="$root/tests/sanitizers"
 
-common=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g"
+common=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1"
   -DFLOCKXR_BUILD_WEB=OFF -DFLOCKXR_BUILD_BROWSER_TESTS=OFF -DFLOCKXR_BUILD_BENCH=OFF
   -DFLOCKXR_FUZZ_TESTS=OFF -DFLOCKXR_SANITIZER_TESTS=OFF)
 
 # The tests of each suite (ctest -R) and the targets they run.
-asan_tests='^(map|planner|control|sim|session|protocol|drone link|client|server|actors|net): '
+asan_tests='^(map|planner|control|sim|session|protocol|drone link|client|server|actors|net):'
 asan_targets=(flockxr_map_tests flockxr_planner_tests flockxr_control_tests flockxr_sim_tests flockxr_session_tests
   flockxr_protocol_tests flockxr_drone_link_tests flockxr_client_tests flockxr_server_config_tests flockxr_net_core_tests
   flockxr_session_actor_tests flockxr_core_actor_tests flockxr_embedded_session_tests flockxr_net_tests
   flockxr-server flockxr-client)
-tsan_tests='^actors: '
+tsan_tests='^actors:'
 tsan_targets=(flockxr_session_actor_tests flockxr_core_actor_tests flockxr_embedded_session_tests)
 
 export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:strict_init_order=1:check_initialization_order=1"

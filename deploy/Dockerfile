@@ -1,27 +1,53 @@
-# flockxr-server and flockxr-dronesim on Debian 12. Build from the repository's root:
+# flockxr-server, flockxr-dronesim and the web client on Debian 12. From the repository's root:
 #   docker build -f deploy/Dockerfile -t flockxr .
-# The build stage runs the README's own scripts (install-deps.sh, build.sh); the runtime
-# stage holds the two programs, their shared libraries and deploy/ at /etc/flockxr.
+# (classic builder or BuildKit; where builds have no bridge network: --network host).
+# The build stage starts from the bare debian:12 and runs the README's own scripts
+# (install-deps.sh --no-browser, build.sh), dependencies first, then the sources, so that a
+# change to deploy/ or docs/ rebuilds only the runtime stage's last layer. The runtime stage
+# holds the programs, their shared libraries, the web client and deploy/ (docs/DEPLOY.md).
+#
+# Behind a TLS-intercepting proxy, npm in the build needs the proxy's CA certificate(s):
+#   --build-arg FLOCKXR_EXTRA_CA_CERTS="$(cat /usr/local/share/ca-certificates/*.crt)"
+# (PEM text; used through NODE_EXTRA_CA_CERTS by the dependency step only, removed after it,
+# never in the runtime image).
 
 FROM debian:12 AS build
 WORKDIR /src
-COPY scripts/install-deps.sh scripts/install-deps.sh
-RUN ./scripts/install-deps.sh && rm -rf /var/lib/apt/lists/*
-COPY . .
+ARG FLOCKXR_EXTRA_CA_CERTS=""
+COPY scripts/install-deps.sh scripts/
+COPY webxr/package.json webxr/package-lock.json webxr/
+RUN if [ -n "$FLOCKXR_EXTRA_CA_CERTS" ]; then \
+      printf '%s\n' "$FLOCKXR_EXTRA_CA_CERTS" > /tmp/extra-ca.pem; \
+      export NODE_EXTRA_CA_CERTS=/tmp/extra-ca.pem; \
+    fi \
+ && ./scripts/install-deps.sh --no-browser \
+ && rm -rf /var/lib/apt/lists/* /root/.npm /tmp/extra-ca.pem
+COPY CMakeLists.txt ./
+COPY cmake/ cmake/
+COPY schema/ schema/
+COPY actors/ actors/
+COPY server/ server/
+COPY clients/ clients/
+COPY webxr/ webxr/
+COPY scripts/build.sh scripts/
 ENV FLOCKXR_CMAKE_ARGS="-DFLOCKXR_BUILD_TESTS=OFF -DFLOCKXR_BUILD_BENCH=OFF -DFLOCKXR_BUILD_BROWSER_TESTS=OFF"
-RUN rm -rf build && ./scripts/build.sh --target flockxr-server flockxr-dronesim
+RUN ./scripts/build.sh --target flockxr-server flockxr-dronesim flockxr-webxr \
+ && strip build/server/flockxr-server build/clients/dronesim/flockxr-dronesim
 
 FROM debian:12-slim AS runtime
 RUN apt-get update -qq \
- && apt-get install -y -qq --no-install-recommends \
+ && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends \
       libcaf-core0.17 libddsc0debian liboctomap1.9 libyaml-cpp0.7 libflatbuffers2 libssl3 \
-      curl ca-certificates \
- && rm -rf /var/lib/apt/lists/* \
+      curl >/dev/null \
+ && rm -rf /var/lib/apt/lists/* /var/cache/apt/*.bin \
  && useradd --system --no-create-home --shell /usr/sbin/nologin flockxr
 COPY --from=build /src/build/server/flockxr-server /src/build/clients/dronesim/flockxr-dronesim /usr/local/bin/
+COPY --from=build /src/build/webxr/dist/ /usr/share/flockxr/web/
 COPY deploy/ /etc/flockxr/
+ENV FLOCKXR_WEB_ROOT=/usr/share/flockxr/web
 USER flockxr
 EXPOSE 8443
 ENTRYPOINT ["/etc/flockxr/entrypoint.sh"]
 CMD ["server"]
+# The server: /healthz answers ok; the fleet (no HTTP): its flockxr-dronesim runs.
 HEALTHCHECK --interval=10s --timeout=5s --start-period=5s --retries=3 CMD ["/etc/flockxr/entrypoint.sh", "healthcheck"]

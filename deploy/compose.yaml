@@ -1,7 +1,9 @@
 # FlockXR in containers: flockxr-server with TLS on https://<host>:8443/ and a simulated
-# fleet (flockxr-dronesim, the paper's three drones) on the DDS drone link; discovery is
-# unicast (cyclonedds.container.xml): the fleet announces itself to `server`.
-# Build and run from the repository's root: docker compose -f deploy/compose.yaml up --build
+# fleet (flockxr-dronesim, the paper's three drones) on the DDS drone link, on compose's
+# network; discovery is unicast (the entry point's FLOCKXR_DDS_PEERS): the fleet announces
+# itself to `server`. Needs Compose v2 (`docker compose`; Debian 12's docker-compose 1.29
+# rejects `name:`). From the repository's root:
+#   docker compose -f deploy/compose.yaml up --build
 # (docs/DEPLOY.md: configuration, tokens, certificates, a real drone instead of the fleet).
 name: flockxr
 
@@ -18,18 +20,12 @@ services:
     ports: ["8443:8443"]
     environment:
       FLOCKXR_DDS_DOMAIN: "0"
-      FLOCKXR_DDS_PEER: "localhost"   # the server learns the fleets from their announcements
+      FLOCKXR_DDS_PEERS: "localhost"   # the server learns the fleets from their announcements
       FLOCKXR_PAPER_OPERATOR_TOKEN: "${FLOCKXR_PAPER_OPERATOR_TOKEN:-}"
       FLOCKXR_PAPER_ADMIN_TOKEN: "${FLOCKXR_PAPER_ADMIN_TOKEN:-}"
     volumes:
       # The server's configuration (mount your own; certificate_file/key_file beside it).
       - ./server.container.yaml:/etc/flockxr/server.container.yaml:ro
-    healthcheck:
-      test: ["CMD", "/etc/flockxr/entrypoint.sh", "healthcheck"]
-      interval: 10s
-      timeout: 5s
-      retries: 3
-      start_period: 5s
     restart: unless-stopped
 
   fleet:
@@ -37,7 +33,7 @@ services:
     command: ["dronesim"]
     environment:
       FLOCKXR_DDS_DOMAIN: "0"
-      FLOCKXR_DDS_PEER: "server"
+      FLOCKXR_DDS_PEERS: "server"
       FLOCKXR_SCENARIO: /etc/flockxr/scenarios/fleet.yaml
       FLOCKXR_FAILSAFE_TIMEOUT_S: "0.5"
     depends_on:

@@ -107,6 +107,16 @@ add_test(NAME "deploy: the entrypoint runs server and fleet from the container c
 set_tests_properties("deploy: the entrypoint runs server and fleet from the container configuration; /healthz passes"
   PROPERTIES TIMEOUT 90)
 
+# The containers for real (label `container`; skip with `ctest -LE container`): builds the image
+# from this checkout on a bare debian:12 (its own dockerd and debootstrap where needed), runs the
+# server and the fleet containers, DDS on loopback, domain 60. Alone, as it loads both cores:
+# ~25 min cold, ~10 min after a source change, ~2 min when only deploy/ or docs/ changed.
+add_test(NAME "container: the image builds on a bare Debian 12; server and fleet containers run, every drone live, clean stop"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deploy/container_test.sh ${PROJECT_SOURCE_DIR}
+                 $<TARGET_FILE:flockxr-client> 60)
+set_tests_properties("container: the image builds on a bare Debian 12; server and fleet containers run, every drone live, clean stop"
+  PROPERTIES LABELS container RUN_SERIAL TRUE TIMEOUT 3000)
+
 # Browser end to end: the real server and Debian's Chromium, headless, driven by playwright-core.
 if(FLOCKXR_BUILD_BROWSER_TESTS AND FLOCKXR_BUILD_WEB)
   foreach(name page_loads desktop_drag shared_session xr_drag degrade)

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The containers' entry point outside a container: `entrypoint.sh server` with the container
 # configuration (TLS, self-signed) on a free port, `entrypoint.sh dronesim` with the fleet
-# scenario, both through the containers' Cyclone XML (here on the loopback interface and
+# scenario, both through the Cyclone configuration the entry point makes (here on the loopback interface and
 # domain $4); the fleet's drones join, `entrypoint.sh healthcheck` passes on /healthz, a
 # missing configuration is refused. Also: the deploy scenarios differ from paper.yaml only in
 # their `link` keys and header comments.
@@ -17,7 +17,7 @@ done
 port=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
 unset CYCLONEDDS_URI
 export FLOCKXR_SERVER_BIN="$server" FLOCKXR_DRONESIM_BIN="$dronesim" FLOCKXR_PORT="$port" FLOCKXR_ADDRESS=127.0.0.1 \
-  FLOCKXR_DDS_DOMAIN="$domain" FLOCKXR_DDS_INTERFACE=lo FLOCKXR_DDS_PEER=127.0.0.1
+  FLOCKXR_DDS_DOMAIN="$domain" FLOCKXR_DDS_INTERFACE=lo FLOCKXR_DDS_PEERS=127.0.0.1
 
 if FLOCKXR_CONFIG=/nonexistent.yaml "$deploy/entrypoint.sh" server 2> "$work/err.txt"; then exit 1; fi
 grep -q "FLOCKXR_CONFIG: /nonexistent.yaml does not exist" "$work/err.txt"

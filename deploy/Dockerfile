@@ -14,9 +14,12 @@
 FROM debian:12 AS build
 WORKDIR /src
 ARG FLOCKXR_EXTRA_CA_CERTS=""
-COPY scripts/install-deps.sh scripts/
+COPY scripts/install-deps.sh scripts/build.sh scripts/
 COPY webxr/package.json webxr/package-lock.json webxr/
-RUN if [ -n "$FLOCKXR_EXTRA_CA_CERTS" ]; then \
+# dpkg without an fsync per file (as Docker's own Debian images do): apt's step takes minutes
+# less; the build stage is thrown away.
+RUN echo force-unsafe-io > /etc/dpkg/dpkg.cfg.d/flockxr-unsafe-io \
+ && if [ -n "$FLOCKXR_EXTRA_CA_CERTS" ]; then \
       printf '%s\n' "$FLOCKXR_EXTRA_CA_CERTS" > /tmp/extra-ca.pem; \
       export NODE_EXTRA_CA_CERTS=/tmp/extra-ca.pem; \
     fi \
@@ -29,17 +32,17 @@ COPY actors/ actors/
 COPY server/ server/
 COPY clients/ clients/
 COPY webxr/ webxr/
-COPY scripts/build.sh scripts/
 ENV FLOCKXR_CMAKE_ARGS="-DFLOCKXR_BUILD_TESTS=OFF -DFLOCKXR_BUILD_BENCH=OFF -DFLOCKXR_BUILD_BROWSER_TESTS=OFF"
 RUN ./scripts/build.sh --target flockxr-server flockxr-dronesim flockxr-webxr \
  && strip build/server/flockxr-server build/clients/dronesim/flockxr-dronesim
 
 FROM debian:12-slim AS runtime
-RUN apt-get update -qq \
+RUN echo force-unsafe-io > /etc/dpkg/dpkg.cfg.d/flockxr-unsafe-io \
+ && apt-get update -qq \
  && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends \
       libcaf-core0.17 libddsc0debian liboctomap1.9 libyaml-cpp0.7 libflatbuffers2 libssl3 \
       curl >/dev/null \
- && rm -rf /var/lib/apt/lists/* /var/cache/apt/*.bin \
+ && rm -rf /var/lib/apt/lists/* /var/cache/apt/*.bin /etc/dpkg/dpkg.cfg.d/flockxr-unsafe-io \
  && useradd --system --no-create-home --shell /usr/sbin/nologin flockxr
 COPY --from=build /src/build/server/flockxr-server /src/build/clients/dronesim/flockxr-dronesim /usr/local/bin/
 COPY --from=build /src/build/webxr/dist/ /usr/share/flockxr/web/
@@ -50,4 +53,4 @@ EXPOSE 8443
 ENTRYPOINT ["/etc/flockxr/entrypoint.sh"]
 CMD ["server"]
 # The server: /healthz answers ok; the fleet (no HTTP): its flockxr-dronesim runs.
-HEALTHCHECK --interval=10s --timeout=5s --start-period=5s --retries=3 CMD ["/etc/flockxr/entrypoint.sh", "healthcheck"]
+HEALTHCHECK --interval=5s --timeout=5s --start-period=5s --retries=3 CMD ["/etc/flockxr/entrypoint.sh", "healthcheck"]

@@ -50,11 +50,11 @@ nice -n 10 docker build -q "${build_args[@]}" --target build -t "$tag-build" "$s
 nice -n 10 docker build -q "${build_args[@]}" -t "$tag" "$src" > "$work/build.log" 2>&1 \
   || { cat "$work/build.log"; fail "the image build failed"; }
 echo "image built in $(since "$t") s"
-# Keep only this build's images (the previous ones' layers would pile up under vfs).
-for old in "$old_image" "$old_build"; do
-  [ -n "$old" ] && ! docker image ls -q --no-trunc | grep -q "^$old$" >/dev/null 2>&1 && continue
-  [ -n "$old" ] && [ "$old" != "$(docker image inspect -f '{{.Id}}' "$tag")" ] \
-    && [ "$old" != "$(docker image inspect -f '{{.Id}}' "$tag-build")" ] && docker rmi "$old" >/dev/null 2>&1 || true
+# Keep only this build's images: the previous run's would pile up under vfs (their layers
+# shared with this build stay, as parents of these).
+current="$(docker image inspect -f '{{.Id}}' "$tag" "$tag-build" | tr '\n' ' ')"
+for old in $old_image $old_build; do
+  grep -q "$old" <<< "$current" || docker rmi "$old" >/dev/null 2>&1 || true
 done
 
 # install-deps.sh on the Debian it has just installed: quiet and quick.

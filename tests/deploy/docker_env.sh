@@ -23,7 +23,6 @@ apt_install() {
 # Makes `docker` answer: the machine's daemon if it runs, else dockerd started here.
 ensure_docker() {
   if docker info >/dev/null 2>&1; then return 0; fi
-  command -v dockerd >/dev/null || command -v docker >/dev/null || true
   if ! command -v dockerd >/dev/null; then
     echo "docker_env: installing Debian's docker.io"
     apt-get update -qq >/dev/null || true
@@ -80,7 +79,8 @@ ensure_base_image() {
     echo "docker_env: debootstrap failed:" >&2; tail -20 "$root.log" >&2
     rm -rf "$root" "$root.log"; return 1
   fi
-  rm -rf "$root"/var/cache/apt/archives/*.deb "$root"/var/lib/apt/lists/*
+  rm -f "$root"/var/cache/apt/archives/*.deb
+  find "$root/var/lib/apt/lists" -maxdepth 1 -type f -delete   # keep partial/, owned by _apt
   tar -C "$root" -c . | docker import \
     --change 'ENV PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin' \
     --change 'CMD ["bash"]' - debian:12 >/dev/null

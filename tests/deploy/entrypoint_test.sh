@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The containers' entry point outside a container: `entrypoint.sh server` with the container
 # configuration (TLS, self-signed) on a free port, `entrypoint.sh dronesim` with the fleet
-# scenario, both through the Cyclone configuration the entry point makes (here on the loopback interface and
-# domain $4); the fleet's drones join, `entrypoint.sh healthcheck` passes on /healthz, a
+# scenario, both through the Cyclone configuration the entry point makes (here on the loopback
+# interface and domain $4); the fleet's drones join, `entrypoint.sh healthcheck` passes on /healthz, a
 # missing configuration is refused. Also: the deploy scenarios differ from paper.yaml only in
 # their `link` keys and header comments.
 set -euo pipefail

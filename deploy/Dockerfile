@@ -11,6 +11,18 @@
 # (PEM text; used through NODE_EXTRA_CA_CERTS by the dependency step only, removed after it,
 # never in the runtime image).
 
+# The sources the build reads, gathered in a stage of their own: the build stage copies them in
+# one layer (each layer of a large stage is a full copy under dockerd's vfs driver), and the
+# copy is cached while they are unchanged, whatever else in the context changes.
+FROM scratch AS sources
+COPY CMakeLists.txt /src/
+COPY cmake/ /src/cmake/
+COPY schema/ /src/schema/
+COPY actors/ /src/actors/
+COPY server/ /src/server/
+COPY clients/ /src/clients/
+COPY webxr/ /src/webxr/
+
 FROM debian:12 AS build
 WORKDIR /src
 ARG FLOCKXR_EXTRA_CA_CERTS=""
@@ -25,15 +37,9 @@ RUN echo force-unsafe-io > /etc/dpkg/dpkg.cfg.d/flockxr-unsafe-io \
     fi \
  && ./scripts/install-deps.sh --no-browser \
  && rm -rf /var/lib/apt/lists/* /root/.npm /tmp/extra-ca.pem
-COPY CMakeLists.txt ./
-COPY cmake/ cmake/
-COPY schema/ schema/
-COPY actors/ actors/
-COPY server/ server/
-COPY clients/ clients/
-COPY webxr/ webxr/
-ENV FLOCKXR_CMAKE_ARGS="-DFLOCKXR_BUILD_TESTS=OFF -DFLOCKXR_BUILD_BENCH=OFF -DFLOCKXR_BUILD_BROWSER_TESTS=OFF"
-RUN ./scripts/build.sh --target flockxr-server flockxr-dronesim flockxr-webxr \
+COPY --from=sources /src/ /src/
+RUN FLOCKXR_CMAKE_ARGS="-DFLOCKXR_BUILD_TESTS=OFF -DFLOCKXR_BUILD_BENCH=OFF -DFLOCKXR_BUILD_BROWSER_TESTS=OFF" \
+      ./scripts/build.sh --target flockxr-server flockxr-dronesim flockxr-webxr \
  && strip build/server/flockxr-server build/clients/dronesim/flockxr-dronesim
 
 FROM debian:12-slim AS runtime
@@ -44,9 +50,6 @@ RUN echo force-unsafe-io > /etc/dpkg/dpkg.cfg.d/flockxr-unsafe-io \
       curl >/dev/null \
  && rm -rf /var/lib/apt/lists/* /var/cache/apt/*.bin /etc/dpkg/dpkg.cfg.d/flockxr-unsafe-io \
  && useradd --system --no-create-home --shell /usr/sbin/nologin flockxr
-COPY --from=build /src/build/server/flockxr-server /src/build/clients/dronesim/flockxr-dronesim /usr/local/bin/
-COPY --from=build /src/build/webxr/dist/ /usr/share/flockxr/web/
-COPY deploy/ /etc/flockxr/
 ENV FLOCKXR_WEB_ROOT=/usr/share/flockxr/web
 USER flockxr
 EXPOSE 8443
@@ -54,3 +57,6 @@ ENTRYPOINT ["/etc/flockxr/entrypoint.sh"]
 CMD ["server"]
 # The server: /healthz answers ok; the fleet (no HTTP): its flockxr-dronesim runs.
 HEALTHCHECK --interval=5s --timeout=5s --start-period=5s --retries=3 CMD ["/etc/flockxr/entrypoint.sh", "healthcheck"]
+COPY --from=build /src/build/server/flockxr-server /src/build/clients/dronesim/flockxr-dronesim /usr/local/bin/
+COPY --from=build /src/build/webxr/dist/ /usr/share/flockxr/web/
+COPY deploy/ /etc/flockxr/

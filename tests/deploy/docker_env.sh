@@ -80,6 +80,21 @@ ensure_base_image() {
     rm -rf "$root" "$root.log"; return 1
   fi
   rm -f "$root"/var/cache/apt/archives/*.deb
+  # The suites of Docker's own debian:12: the release, its updates and its security updates.
+  rm -f "$root/etc/apt/sources.list"
+  cat > "$root/etc/apt/sources.list.d/debian.sources" <<SOURCES
+Types: deb
+URIs: $mirror
+Suites: bookworm bookworm-updates
+Components: main
+Signed-By: /usr/share/keyrings/debian-archive-keyring.gpg
+
+Types: deb
+URIs: ${FLOCKXR_DEBIAN_SECURITY_MIRROR:-http://deb.debian.org/debian-security}
+Suites: bookworm-security
+Components: main
+Signed-By: /usr/share/keyrings/debian-archive-keyring.gpg
+SOURCES
   find "$root/var/lib/apt/lists" -maxdepth 1 -type f -delete   # keep partial/, owned by _apt
   tar -C "$root" -c . | docker import \
     --change 'ENV PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin' \

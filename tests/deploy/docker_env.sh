@@ -96,6 +96,7 @@ Components: main
 Signed-By: /usr/share/keyrings/debian-archive-keyring.gpg
 SOURCES
   find "$root/var/lib/apt/lists" -maxdepth 1 -type f -delete   # keep partial/, owned by _apt
+  chmod 755 "$root"   # mktemp's 0700 would become the image's /, closed to every other user
   tar -C "$root" -c . | docker import \
     --change 'ENV PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin' \
     --change 'CMD ["bash"]' - debian:12 >/dev/null

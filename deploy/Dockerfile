@@ -42,8 +42,6 @@ RUN FLOCKXR_CMAKE_ARGS="-DFLOCKXR_BUILD_TESTS=OFF -DFLOCKXR_BUILD_BENCH=OFF -DFL
       ./scripts/build.sh --target flockxr-server flockxr-dronesim flockxr-webxr \
  && strip build/server/flockxr-server build/clients/dronesim/flockxr-dronesim
 
-# (chmod 755 /: a base image imported from a directory may have / at 0700, which the user
-# flockxr cannot enter; a no-op on Docker's own.)
 FROM debian:12-slim AS runtime
 RUN echo force-unsafe-io > /etc/dpkg/dpkg.cfg.d/flockxr-unsafe-io \
  && apt-get update -qq \
@@ -51,8 +49,7 @@ RUN echo force-unsafe-io > /etc/dpkg/dpkg.cfg.d/flockxr-unsafe-io \
       libcaf-core0.17 libddsc0debian liboctomap1.9 libyaml-cpp0.7 libflatbuffers2 libssl3 \
       curl >/dev/null \
  && rm -rf /var/lib/apt/lists/* /var/cache/apt/*.bin /etc/dpkg/dpkg.cfg.d/flockxr-unsafe-io \
- && useradd --system --no-create-home --shell /usr/sbin/nologin flockxr \
- && chmod 755 /
+ && useradd --system --no-create-home --shell /usr/sbin/nologin flockxr
 ENV FLOCKXR_WEB_ROOT=/usr/share/flockxr/web
 USER flockxr
 EXPOSE 8443

@@ -11,7 +11,7 @@ source "$(dirname "$0")/../support/processes.sh"
 port=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
 unset CYCLONEDDS_URI
 export FLOCKXR_SERVER_BIN="$server" FLOCKXR_DRONESIM_BIN="$dronesim" FLOCKXR_PORT="$port" FLOCKXR_ADDRESS=127.0.0.1 \
-  FLOCKXR_DDS_DOMAIN="$domain" FLOCKXR_DDS_INTERFACE=lo FLOCKXR_DDS_PEER=127.0.0.1
+  FLOCKXR_DDS_DOMAIN="$domain" FLOCKXR_DDS_INTERFACE=lo FLOCKXR_DDS_PEERS=127.0.0.1
 
 if FLOCKXR_CONFIG=/nonexistent.yaml "$deploy/entrypoint.sh" server 2> "$work/err.txt"; then exit 1; fi
 grep -q "FLOCKXR_CONFIG: /nonexistent.yaml does not exist" "$work/err.txt"

@@ -14,6 +14,15 @@ using Eigen::Vector3d;
 
 namespace {
 
+/// The default configuration without its wall-clock budget (100 ms), which a slow build (the
+/// sanitizers) or a loaded machine can exhaust: the expansion limit stays the bound. Every
+/// test starts from it.
+PlannerConfig untimed() {
+  PlannerConfig c;
+  c.max_time_ms = 60'000.0;
+  return c;
+}
+
 PlanRequest from_rest(const Vector3d& start, const Vector3d& goal, const Vector3d& force = Vector3d::Zero()) {
   PlanRequest r;
   r.start.p = start;
@@ -67,7 +76,7 @@ double mean_y(const Trajectory& t) {
 
 TEST_CASE("in free space the plan is the straight, shortest-time lattice path") {
   map::OccupancyMap map;
-  const Planner planner;
+  const Planner planner(untimed());
   const auto result = planner.plan(from_rest(Vector3d(0, 0, 1), Vector3d(3, 0, 1)), map);
   REQUIRE(result.ok());
   // From rest with 0.5 m/s^2 for 1.3 s, v reaches 0.65 m/s; 1.3 m/s would break v_max = 1, so
@@ -84,7 +93,7 @@ TEST_CASE("in free space the plan is the straight, shortest-time lattice path") 
 
 TEST_CASE("a far goal is projected onto the horizon") {
   map::OccupancyMap map;
-  const Planner planner;
+  const Planner planner(untimed());
   const auto result = planner.plan(from_rest(Vector3d(0, 0, 1), Vector3d(30, 0, 1)), map);
   REQUIRE(result.ok());
   CHECK(result.virtual_goal.isApprox(Vector3d(3, 0, 1)));
@@ -97,7 +106,7 @@ TEST_CASE("a wall across the straight line forces a detour that keeps the robot 
   REQUIRE(map.occupied_count() > 50);
   // The sensor sees the wall up to about z = 1.9 m; above it is unknown. Keep the plan in the
   // observed band so that the detour is sideways.
-  PlannerConfig band;
+  PlannerConfig band = untimed();
   band.z_min_m = 0.5;
   band.z_max_m = 1.5;
   const Planner planner(band);
@@ -109,7 +118,7 @@ TEST_CASE("a wall across the straight line forces a detour that keeps the robot 
 
   // With unknown space as obstacles, the full band is usable: it cannot sneak over the
   // unseen top of the wall either.
-  PlannerConfig cautious;
+  PlannerConfig cautious = untimed();
   cautious.unknown_is_free = false;
   const auto careful = Planner(cautious).plan(from_rest(Vector3d(0, 0, 1), Vector3d(3, 0, 1)), map);
   if (careful.ok()) CHECK(clearance(careful.trajectory, world) >= cautious.robot_radius_m - 0.1);
@@ -120,7 +129,7 @@ TEST_CASE("the user's pull bends the plan toward its side; no pull leaves the pl
   const sim::World world({sim::Box{Vector3d(1.5, -0.6, 0), Vector3d(1.8, 0.6, 4)}}, {}, true);
   map::OccupancyMap map;
   test::scan_around(map, world, Vector3d(0, 0, 1));
-  PlannerConfig band;  // stay in the band the sensor has seen (see the wall test)
+  PlannerConfig band = untimed();  // stay in the band the sensor has seen (see the wall test)
   band.z_min_m = 0.5;
   band.z_max_m = 1.5;
   const Planner planner(band);
@@ -157,7 +166,7 @@ TEST_CASE("the user's pull bends the plan toward its side; no pull leaves the pl
 
 TEST_CASE("the start state is honoured so that a replan continues the motion") {
   map::OccupancyMap map;
-  const Planner planner;
+  const Planner planner(untimed());
   PlanRequest r = from_rest(Vector3d(0.3, -0.2, 1.2), Vector3d(3, 1, 1.2));
   r.start.v = Vector3d(0.4, 0.3, 0.0);
   const auto result = planner.plan(r, map);
@@ -175,7 +184,7 @@ TEST_CASE("the start state is honoured so that a replan continues the motion") {
 
 TEST_CASE("a start faster than v_max is brought back within the limit") {
   map::OccupancyMap map;
-  const Planner planner;
+  const Planner planner(untimed());
   PlanRequest r = from_rest(Vector3d(0, 0, 1), Vector3d(3, 0, 1));
   r.start.v = Vector3d(1.2, 0, 0);
   const auto result = planner.plan(r, map);
@@ -186,7 +195,7 @@ TEST_CASE("a start faster than v_max is brought back within the limit") {
 
 TEST_CASE("jerk control plans within velocity and acceleration limits") {
   map::OccupancyMap map;
-  PlannerConfig c;
+  PlannerConfig c = untimed();
   c.control = ControlOrder::kJerk;
   c.j_max_mps3 = 0.3;  // 0.39 m/s^2 after one primitive, within a_max
   const Planner planner(c);
@@ -198,7 +207,7 @@ TEST_CASE("jerk control plans within velocity and acceleration limits") {
 
 TEST_CASE("plans stay inside the altitude band and the horizon") {
   map::OccupancyMap map;
-  PlannerConfig c;
+  PlannerConfig c = untimed();
   c.z_min_m = 0.8;
   c.z_max_m = 1.2;
   const Planner planner(c);
@@ -222,7 +231,7 @@ TEST_CASE("no path: a clear reason and a bounded search, never a hang") {
                         {}, true);
   map::OccupancyMap map;
   test::scan_around(map, room, Vector3d(0, 0, 1), 12);
-  PlannerConfig c;
+  PlannerConfig c = untimed();
   c.max_expansions = 5000;
   c.z_min_m = 0.5;  // the tops of the walls are unseen: stay in the band the sensor saw
   c.z_max_m = 1.3;
@@ -238,7 +247,7 @@ TEST_CASE("no path: a clear reason and a bounded search, never a hang") {
 
 TEST_CASE("a search out of budget returns its best partial plan with the reason") {
   map::OccupancyMap map;
-  PlannerConfig c;
+  PlannerConfig c = untimed();
   c.max_expansions = 3;
   const auto result = Planner(c).plan(from_rest(Vector3d(0, 0, 1), Vector3d(3, 0, 1)), map);
   CHECK(result.status == PlanStatus::kPartial);
@@ -257,7 +266,7 @@ TEST_CASE("a virtual goal inside an obstacle moves to the nearest reachable plac
   // Scan from inside-out is impossible; fill the block's volume by scanning it from several sides.
   for (double y : {-2.0, 2.0}) test::scan_around(blocked, block, Vector3d(2.0, y, 1.0));
   test::scan_around(blocked, block, Vector3d(0.5, 0.0, 1.0));
-  PlannerConfig tight;
+  PlannerConfig tight = untimed();
   tight.goal_tolerance_m = 0.2;
   tight.z_min_m = 0.5;  // the band the sensors saw: above it the block's faces are unknown
   tight.z_max_m = 1.5;
@@ -270,7 +279,7 @@ TEST_CASE("a virtual goal inside an obstacle moves to the nearest reachable plac
 
 TEST_CASE("invalid requests and configurations are refused with reasons") {
   map::OccupancyMap map;
-  const Planner planner;
+  const Planner planner(untimed());
   PlanRequest r = from_rest(Vector3d(0, 0, 1), Vector3d(3, 0, 1));
   r.user_force_n.x() = std::numeric_limits<double>::quiet_NaN();
   auto result = planner.plan(r, map);
@@ -281,7 +290,7 @@ TEST_CASE("invalid requests and configurations are refused with reasons") {
   CHECK(result.status == PlanStatus::kInvalidRequest);
   CHECK(result.reason.find("altitude") != std::string::npos);
 
-  PlannerConfig bad;
+  PlannerConfig bad = untimed();
   bad.input_levels = 4;
   CHECK_FALSE(validate(bad).empty());
   CHECK_THROWS_AS(Planner{bad}, std::invalid_argument);

@@ -16,7 +16,9 @@ namespace flockxr::client {
 /// geometry, as there. Pure: no socket, no flatbuffers.
 class RunRecorder {
  public:
+  /// Keeps a reference: `scenario` must outlive the recorder.
   explicit RunRecorder(const sim::Scenario& scenario);
+  explicit RunRecorder(sim::Scenario&&) = delete;
 
   /// One team state while the operator holds control: `time_s` the team's clock [s], the
   /// drones' positions, barycentre, migration point and marker [m], |F_usr| [N].

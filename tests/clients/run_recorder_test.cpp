@@ -54,7 +54,8 @@ TEST_CASE("a run seen over the wire gives the experiment's metrics and stops at 
 }
 
 TEST_CASE("a run that never reaches the goal reports its duration and 0") {
-  RunRecorder run(scenario());
+  const auto sc = scenario();  // the recorder keeps a reference (ASan: stack-use-after-scope)
+  RunRecorder run(sc);
   run.add(0.0, {Vector3d(0, 0, 1)}, Vector3d(0, 0, 1), Vector3d(0, 0, 1), Vector3d(0, 0, 1), 0);
   run.add(2.0, {Vector3d(1, 0, 1)}, Vector3d(1, 0, 1), Vector3d(1, 0, 1), Vector3d(1, 0, 1), 0);
   CHECK(!run.reached_goal());

@@ -34,4 +34,7 @@ if(FLOCKXR_BUILD_BROWSER_TESTS)
     COMMENT "webxr: vite build --mode test -> ${FLOCKXR_WEB_TEST_DIST}"
     VERBATIM)
   add_custom_target(flockxr-webxr-test ALL DEPENDS ${FLOCKXR_WEB_TEST_DIST}/index.html)
+  # After the production build, never beside it: its output is this rule's input, and two vite
+  # builds of one project at once refuse each other ("Found another Vite build process").
+  add_dependencies(flockxr-webxr-test flockxr-webxr)
 endif()

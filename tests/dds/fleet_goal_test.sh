@@ -19,14 +19,16 @@ fleet="$work/fleet.yaml"
 sim_args=()
 case "$profile" in
   ros2)
-    cp "$scenarios/fleet.yaml" "$fleet"
+    sed "s|^base: paper.yaml|base: $scenarios/paper.yaml|" "$scenarios/fleet.yaml" > "$fleet"
     cmd_topic=rt/drone0/cmd; probe_mode="" ;;
   mavros)
     optical='frames: {clouds: [{frame_id: camera_depth_optical_frame, translation_m: [0.1, 0.0, 0.05], rpy_deg: [-90, 0, -90]}]}'
-    sed "s|link: dds}|link: dds, profile: mavros, $optical}|" "$scenarios/fleet.yaml" > "$fleet"
+    sed -e "s|^base: paper.yaml|base: $scenarios/paper.yaml|" -e "s|link: dds}|link: dds, profile: mavros, $optical}|" \
+      "$scenarios/fleet.yaml" > "$fleet"
     cmd_topic=rt/drone0/mavros/setpoint_trajectory/local; probe_mode="" ;;
   px4)
-    sed "s|link: dds}|link: dds, profile: px4}|" "$scenarios/fleet.yaml" > "$fleet"
+    sed -e "s|^base: paper.yaml|base: $scenarios/paper.yaml|" -e "s|link: dds}|link: dds, profile: px4}|" \
+      "$scenarios/fleet.yaml" > "$fleet"
     cmd_topic=rt/drone0/fmu/in/trajectory_setpoint; probe_mode=px4 ;;
   *) echo "unknown profile $profile"; exit 2 ;;
 esac

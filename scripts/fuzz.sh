@@ -21,9 +21,20 @@ parallel="${FLOCKXR_FUZZ_PARALLEL:-1}"
 jobs="${FLOCKXR_JOBS:-$(nproc)}"
 build="$root/build-fuzz"
 
-if ! command -v clang++ >/dev/null; then
-  echo "fuzz.sh: clang++ is missing (Debian: apt-get install clang libclang-rt-14-dev)" >&2
-  exit 1
+# clang and its sanitizer runtimes (libFuzzer among them) from Debian, installed here when
+# missing: only the fuzzers need them (install-deps.sh stays what the image's build needs).
+fuzz_packages=(clang libclang-rt-14-dev)
+missing=()
+for p in "${fuzz_packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  sudo=""
+  [ "$(id -u)" -ne 0 ] && sudo="sudo"
+  echo "fuzz.sh: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  $sudo apt-get update -qq
+  $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 
 # -O1 -g1 (line tables for the reports) without NDEBUG: the assertions of flatbuffers and

@@ -1,7 +1,6 @@
 #!/usr/bin/env bash
 # Installs FlockXR's Debian 12 build and test dependencies: Debian packages with apt-get
-# (Chromium for the browser tests and clang with its sanitizer runtimes for the fuzzers among
-# them, unless `--no-browser` or FLOCKXR_NO_BROWSER=1: the image's build stage runs no test),
+# (Chromium for the browser tests among them, unless `--no-browser` or FLOCKXR_NO_BROWSER=1),
 # a Node.js that vite supports (^20.19 or >=22.12: where the machine's is older, such as
 # Debian 12's own Node 18, `npm install -g node@20` from the npm registry), then the web
 # client's npm packages with `npm ci` from webxr/package-lock.json under that Node.
@@ -26,7 +25,7 @@ packages=(
   cyclonedds-dev cyclonedds-tools
   doctest-dev libbenchmark-dev
 )
-[ "$no_browser" = "1" ] || packages+=(chromium clang libclang-rt-14-dev)
+[ "$no_browser" = "1" ] || packages+=(chromium)
 # npm (and with it a Node) from Debian only when the machine has none; its Node may be too old
 # for vite, which the step below replaces.
 command -v npm >/dev/null || packages+=(nodejs npm)

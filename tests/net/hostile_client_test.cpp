@@ -1,9 +1,7 @@
 // Hostile clients over real sockets on 127.0.0.1 (a free port each): the frames and hellos of
 // issue 11 that an unauthenticated client can send, and what the server answers.
-#include "embedded/embedded_session.hpp"
-#include "net/ws_server.hpp"
 #include "protocol/codec.hpp"
-#include "sim/scenario/scenario.hpp"
+#include "server_stack.hpp"
 #include "ws_client.hpp"
 
 #include "flockxr_generated.h"
@@ -20,33 +18,7 @@ using namespace std::chrono_literals;
 
 namespace {
 
-/// The paper session (operator token "op", spectators open) behind a WebSocket server.
-struct Stack {
-  caf::actor_system_config cfg;
-  caf::actor_system system{cfg};
-  server::EmbeddedSession actors;
-  std::unique_ptr<server::WsServer> web;
-  unsigned short port = 0;
-
-  explicit Stack(server::NetConfig net = {}) {
-    const auto loaded = sim::load_scenario(FLOCKXR_SOURCE_DIR "/deploy/scenarios/paper.yaml");
-    REQUIRE(loaded.scenario.has_value());
-    actors::SessionConfig session;
-    session.name = "paper";
-    session.tokens[session::Role::kOperator] = "op";
-    session.open_roles = {session::Role::kSpectator};
-    actors = server::spawn_embedded_session(system, *loaded.scenario, session);
-    net.port = 0;
-    web = std::make_unique<server::WsServer>(system, std::map<std::string, caf::actor>{{"paper", actors.session}}, net);
-    const auto started = web->start();
-    REQUIRE(std::holds_alternative<unsigned short>(started));
-    port = std::get<unsigned short>(started);
-  }
-  ~Stack() {
-    web->stop("test over");
-    server::stop(actors);
-  }
-};
+using Stack = test::ServerStack;
 
 /// The next frame of `type` within `timeout` (kept in `keep`), or null.
 const fb::Envelope* await(client::WsClient& c, fb::Message type, std::vector<std::uint8_t>& keep,

@@ -20,7 +20,7 @@ struct ServerStack {
   std::unique_ptr<server::WsServer> web;
   unsigned short port = 0;
 
-  /// The operator's token is "op"; `net.port` is ignored (a free port is picked).
+  /// The operator's token is "op", spectators are open; `net.port` is ignored (a free port is picked).
   explicit ServerStack(server::NetConfig net = {}) {
     const auto loaded = sim::load_scenario(FLOCKXR_SOURCE_DIR "/deploy/scenarios/paper.yaml");
     REQUIRE(loaded.scenario.has_value());

@@ -15,15 +15,19 @@ export const iwerScript = join(webxr, 'node_modules/iwer/build/iwer.min.js');
 const serverBinary = process.env.FLOCKXR_SERVER;
 /// The test build of the web client (window.__flockxr), which the server serves instead of its default.
 const webRoot = process.env.FLOCKXR_WEB_ROOT;
+/// The server configuration of these tests (a lease that outlasts a software-rendered XR frame).
+const testConfig = join(here, 'server.yaml');
 export const artifacts = process.env.FLOCKXR_ARTIFACTS ?? resolve(here, '../../build/test-artifacts');
 mkdirSync(artifacts, { recursive: true });
 
-/// Starts flockxr-server with `args` on `port` (0: the OS picks a free one) and resolves once it
-/// prints its URL and /healthz answers. `stop()` ends it (and is safe to call twice).
+/// Starts flockxr-server with `args` (tests/browser/server.yaml unless they name a `--config`) on
+/// `port` (0: the OS picks a free one) and resolves once it prints its URL.
+/// `stop()` ends it (and is safe to call twice).
 export async function startServer(args = [], { port = 0 } = {}) {
   if (!serverBinary) throw new Error('FLOCKXR_SERVER (the flockxr-server binary) is not set');
   const web = webRoot ? ['--web-root', webRoot] : [];
-  const child = spawn(serverBinary, ['--address', '127.0.0.1', '--port', String(port), ...web, ...args], { stdio: ['ignore', 'pipe', 'pipe'] });
+  const config = args.includes('--config') ? [] : ['--config', testConfig];
+  const child = spawn(serverBinary, ['--address', '127.0.0.1', '--port', String(port), ...config, ...web, ...args], { stdio: ['ignore', 'pipe', 'pipe'] });
   let output = '';
   const url = await new Promise((resolvePromise, reject) => {
     const timer = setTimeout(() => reject(new Error(`flockxr-server printed no URL in 20 s:\n${output}`)), 20000);

@@ -110,6 +110,8 @@ add_executable(flockxr_dds_bad_samples dds/bad_samples.cpp)
 target_link_libraries(flockxr_dds_bad_samples PRIVATE flockxr::dds flockxr::options)
 add_executable(flockxr_dds_command_probe dds/command_probe.cpp)
 target_link_libraries(flockxr_dds_command_probe PRIVATE flockxr::dds flockxr::options)
+# Each test that opens DDS has a domain of its own (they run in parallel): 41-44, 61-62, 64-66
+# here and in the browser tests, 63 in discovery_test.cpp, 60 in the container test.
 set(FLOCKXR_DDS_TEST_ENV "CYCLONEDDS_URI=file://${CMAKE_CURRENT_SOURCE_DIR}/dds/cyclonedds-loopback.xml")
 add_executable(flockxr_dds_discovery_tests dds/discovery_test.cpp)
 target_link_libraries(flockxr_dds_discovery_tests PRIVATE flockxr::dds flockxr_doctest_main flockxr::options)
@@ -144,7 +146,7 @@ set_tests_properties(
 # Faults: kill -9 of the server while the fleet flies over DDS (failsafe hover, restart, rejoin).
 add_test(NAME "dds: a killed server leaves every drone hovering within 0.6 s; after a restart the operator and drones are back"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds/server_kill_test.sh $<TARGET_FILE:flockxr-server>
-                 $<TARGET_FILE:flockxr-dronesim> $<TARGET_FILE:flockxr-client> ${FLOCKXR_SCENARIOS} 61)
+                 $<TARGET_FILE:flockxr-dronesim> $<TARGET_FILE:flockxr-client> ${FLOCKXR_SCENARIOS} 64)
 set_tests_properties("dds: a killed server leaves every drone hovering within 0.6 s; after a restart the operator and drones are back"
   PROPERTIES ENVIRONMENT "${FLOCKXR_DDS_TEST_ENV}" TIMEOUT 120)
 
@@ -155,7 +157,7 @@ add_executable(flockxr-soak-clients soak/soak_clients.cpp)
 target_link_libraries(flockxr-soak-clients PRIVATE flockxr_ws_client flockxr_wire_generated CLI11::CLI11 flockxr::options)
 add_test(NAME "soak: 60 s of churning members, handovers, a non-reader and a killed dronesim; RSS and descriptors bounded"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/soak/soak.sh $<TARGET_FILE:flockxr-server> $<TARGET_FILE:flockxr-dronesim>
-                 $<TARGET_FILE:flockxr-soak-clients> ${FLOCKXR_SCENARIOS} 60 62)
+                 $<TARGET_FILE:flockxr-soak-clients> ${FLOCKXR_SCENARIOS} 60 65)
 set_tests_properties("soak: 60 s of churning members, handovers, a non-reader and a killed dronesim; RSS and descriptors bounded"
   PROPERTIES ENVIRONMENT "${FLOCKXR_DDS_TEST_ENV}" TIMEOUT 150 LABELS soak)
 
@@ -170,18 +172,19 @@ set_tests_properties("deploy: the entrypoint runs server and fleet from the cont
 # from this checkout on a bare debian:12 (its own dockerd and debootstrap where needed), runs the
 # server and the fleet containers, DDS on loopback, domain 60. Alone, as it loads both cores:
 # ~25 min cold, ~10 min after a source change, ~2 min when only deploy/ or docs/ changed.
-add_test(NAME "container: the image builds on a bare Debian 12; server and fleet containers run, every drone live, clean stop"
+add_test(NAME "container: the image builds on a bare Debian 12; server and fleet run by docker run and by compose, every drone live, clean stop"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deploy/container_test.sh ${PROJECT_SOURCE_DIR}
                  $<TARGET_FILE:flockxr-client> 60)
-set_tests_properties("container: the image builds on a bare Debian 12; server and fleet containers run, every drone live, clean stop"
+set_tests_properties("container: the image builds on a bare Debian 12; server and fleet run by docker run and by compose, every drone live, clean stop"
   PROPERTIES LABELS container RUN_SERIAL TRUE TIMEOUT 3000)
 
 # Browser end to end: the real server and Debian's Chromium, headless, driven by playwright-core.
 if(FLOCKXR_BUILD_BROWSER_TESTS AND FLOCKXR_BUILD_WEB)
-  foreach(name page_loads desktop_drag shared_session xr_drag degrade)
+  # drone_actions flies a simulated PX4 fleet (flockxr-dronesim) on the loopback DDS domain 66.
+  foreach(name page_loads desktop_drag shared_session xr_drag degrade drone_actions)
     add_test(NAME "browser: ${name}" COMMAND ${FLOCKXR_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/browser/${name}.test.mjs)
     set_tests_properties("browser: ${name}" PROPERTIES TIMEOUT 180
-      ENVIRONMENT "FLOCKXR_SERVER=$<TARGET_FILE:flockxr-server>;FLOCKXR_WEB_ROOT=${FLOCKXR_WEB_TEST_DIST};FLOCKXR_ARTIFACTS=${PROJECT_BINARY_DIR}/test-artifacts")
+      ENVIRONMENT "FLOCKXR_SERVER=$<TARGET_FILE:flockxr-server>;FLOCKXR_DRONESIM=$<TARGET_FILE:flockxr-dronesim>;FLOCKXR_SCENARIOS=${FLOCKXR_SCENARIOS};FLOCKXR_DDS_DOMAIN=66;${FLOCKXR_DDS_TEST_ENV};FLOCKXR_WEB_ROOT=${FLOCKXR_WEB_TEST_DIST};FLOCKXR_ARTIFACTS=${PROJECT_BINARY_DIR}/test-artifacts")
   endforeach()
   add_test(NAME "browser: the production build carries no test hooks, the test build does"
            COMMAND ${FLOCKXR_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/browser/builds.test.mjs)

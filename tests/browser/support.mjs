@@ -20,13 +20,14 @@ const testConfig = join(here, 'server.yaml');
 export const artifacts = process.env.FLOCKXR_ARTIFACTS ?? resolve(here, '../../build/test-artifacts');
 mkdirSync(artifacts, { recursive: true });
 
-/// Starts flockxr-server with `args` (tests/browser/server.yaml unless they name a `--config`) on
+/// Starts flockxr-server with `args` (tests/browser/server.yaml unless they name a `--config` or a
+/// `--scenario`, which come with the server's own defaults) on
 /// `port` (0: the OS picks a free one) and resolves once it prints its URL.
 /// `stop()` ends it (and is safe to call twice).
 export async function startServer(args = [], { port = 0 } = {}) {
   if (!serverBinary) throw new Error('FLOCKXR_SERVER (the flockxr-server binary) is not set');
   const web = webRoot ? ['--web-root', webRoot] : [];
-  const config = args.includes('--config') ? [] : ['--config', testConfig];
+  const config = args.includes('--config') || args.includes('--scenario') ? [] : ['--config', testConfig];
   const child = spawn(serverBinary, ['--address', '127.0.0.1', '--port', String(port), ...config, ...web, ...args], { stdio: ['ignore', 'pipe', 'pipe'] });
   let output = '';
   const url = await new Promise((resolvePromise, reject) => {

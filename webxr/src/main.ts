@@ -8,7 +8,7 @@ import { VRButton } from 'three/addons/webxr/VRButton.js';
 import { DesktopInput } from './input/desktop-input';
 import { XrInput } from './input/xr-input';
 import { Connection, type ConnectionState } from './net/connection';
-import { Role, encodeMemberPose, type ServerEvent, type Vec } from './protocol/wire';
+import { Role, encodeDroneAction, encodeMemberPose, type ServerEvent, type Vec } from './protocol/wire';
 import { identityAlignment, inFrontOf, parseAlignment } from './scene/alignment';
 import { DroneModels } from './scene/drone-models';
 import { Markers } from './scene/markers';
@@ -16,6 +16,7 @@ import { Stage } from './scene/stage';
 import { TeamOverlays } from './scene/team-overlays';
 import { VoxelLayer } from './scene/voxel-layer';
 import { ControlSession } from './session/control';
+import { DronePanel } from './ui/drone-panel';
 import { FrameStats } from './ui/frame-stats';
 import { Hud } from './ui/hud';
 import { XrPanel } from './ui/xr-panel';
@@ -56,6 +57,7 @@ const hud = new Hud({
 });
 const session: ControlSession = new ControlSession(role, send, () => hud.control(session, name));
 const note = (text: string): void => hud.note(text);
+const autopilot = new DronePanel((droneId, action) => send(encodeDroneAction(droneId, action)), note);
 const desktop = new DesktopInput(stage, session, { handle: markers.mine, barycenter: () => barycenter, note });
 const xrPanel = new XrPanel();
 const xr = new XrInput(stage, session, markers.mine, note, xrPanel, (button) => {
@@ -75,11 +77,13 @@ function onEvent(event: ServerEvent): void {
   switch (event.kind) {
     case 'welcome':
       session.welcome(event.memberId, event.role);
+      autopilot.setAdmin(event.role === Role.Admin);
       break;
     case 'team':
       teamUpdates++;
       barycenter = event.barycenter;
       drones.update(event.drones);
+      autopilot.setDrones(drones.ids);
       overlays.team(event.barycenter, event.migrationPoint, event.userForce, event.commanded);
       hud.teamSummary(event.drones.length, drones.lostCount(), voxels.size, overlays.planPoints);
       break;
@@ -105,6 +109,9 @@ function onEvent(event: ServerEvent): void {
     case 'error':
       lastError = event;
       note(`Server: ${event.codeName}: ${event.reason}`);
+      break;
+    case 'droneReport':
+      autopilot.report(event.droneId, event.text);
       break;
     case 'pong':
       break;
@@ -228,6 +235,8 @@ if (__FLOCKXR_TEST_BUILD__) {
       xrGrabs: xr.grabs,
       xrControllers: xr.connected,
       xrPanel: xrPanel.text,
+      autopilotShown: !document.getElementById('hud-autopilot')!.hidden,
+      droneReports: [...autopilot.reports],
     }),
   });
 }

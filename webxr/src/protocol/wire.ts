@@ -4,6 +4,9 @@
 import * as flatbuffers from 'flatbuffers';
 import { ControlAction } from '../generated/flockxr/wire/control-action';
 import { ControlStatus } from '../generated/flockxr/wire/control-status';
+import { DroneAction } from '../generated/flockxr/wire/drone-action';
+import { DroneActionKind } from '../generated/flockxr/wire/drone-action-kind';
+import { DroneReport } from '../generated/flockxr/wire/drone-report';
 import { Envelope } from '../generated/flockxr/wire/envelope';
 import { Error as WireError } from '../generated/flockxr/wire/error';
 import { ErrorCode } from '../generated/flockxr/wire/error-code';
@@ -25,7 +28,7 @@ import { UserTarget } from '../generated/flockxr/wire/user-target';
 import { Vec3 } from '../generated/flockxr/wire/vec3';
 import { Welcome } from '../generated/flockxr/wire/welcome';
 
-export { ControlAction, ErrorCode, Role };
+export { ControlAction, DroneActionKind, ErrorCode, Role };
 
 /// The protocol version this client speaks (Envelope.protocol_version).
 export const PROTOCOL_VERSION = 1;
@@ -89,7 +92,9 @@ export type ServerEvent =
     }
   | { kind: 'error'; code: ErrorCode; codeName: string; reason: string }
   | { kind: 'pong'; nonce: bigint; clientTimeS: number; serverTimeS: number }
-  | { kind: 'members'; members: MemberView[] };
+  | { kind: 'members'; members: MemberView[] }
+  /** What a drone's autopilot answered or reported (PX4's acks and state), to every member. */
+  | { kind: 'droneReport'; droneId: string; timeS: number; text: string };
 
 export type Decoded = { ok: true; event: ServerEvent } | { ok: false; reason: string };
 
@@ -194,6 +199,10 @@ function decodeMessage(envelope: Envelope): ServerEvent | string {
       }
       return { kind: 'members', members };
     }
+    case Message.DroneReport: {
+      const m = envelope.message(new DroneReport()) as DroneReport;
+      return { kind: 'droneReport', droneId: m.droneId() ?? '', timeS: m.timeS(), text: m.text() ?? '' };
+    }
     default:
       return `message type ${envelope.messageType()} is not one the server sends`;
   }
@@ -272,4 +281,12 @@ export function encodeMemberPose(head: { position: Vec; orientation: Quaternion 
   }
   if (marker) MemberPose.addMarker(b, Vec3.createVec3(b, marker.x, marker.y, marker.z));
   return finish(b, Message.MemberPose, MemberPose.endMemberPose(b));
+}
+
+/** An admin's order to a drone's autopilot (arm, disarm, offboard, hold); the server refuses it
+ * for other roles and for drones without an autopilot link. */
+export function encodeDroneAction(droneId: string, action: DroneActionKind): Uint8Array {
+  const b = new flatbuffers.Builder(64);
+  const id = b.createString(droneId);
+  return finish(b, Message.DroneAction, DroneAction.createDroneAction(b, id, action));
 }

@@ -6,8 +6,11 @@
 # host network (DDS on loopback, domain $3) and checks: both healthy, /healthz, the web client
 # over https, every drone of the fleet live on the server over DDS between the containers (a
 # spectator, flockxr-client $2, reads the TeamState over the protocol), the runtime image's
-# libraries all found and no build input in it, and a clean stop. Prints the timings.
-# Starts and stops its own dockerd (by PID) where none runs; removes its containers.
+# libraries all found and no build input in it, and a clean stop. Then the same under
+# deploy/compose.yaml on a compose network (the fleet finds the server by its service name):
+# Compose v2 where the machine has it, else Debian 12's docker-compose 1.29 (installed here).
+# Prints the timings. Starts and stops its own dockerd (by PID) where none runs; removes its
+# containers and the compose project.
 set -euo pipefail
 src="$(cd "$1" && pwd)"; client="$2"; domain="$3"
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -17,9 +20,12 @@ source "$here/../support/processes.sh"
 tag="flockxr:test"
 name="flockxr-test-$$"
 containers=()
+compose=()
+project="flockxr-test-$$"
 finish() {
   local rc=$?
   for c in "${containers[@]}"; do docker rm -f "$c" >/dev/null 2>&1 || true; done
+  [ ${#compose[@]} -eq 0 ] || "${compose[@]}" down --timeout 5 >/dev/null 2>&1 || true
   stop_docker
   cleanup
   exit $rc
@@ -105,22 +111,25 @@ containers+=("$name-fleet")
 wait_healthy "$name-fleet"
 echo "fleet container: healthy $(since "$t") s after docker run"
 
-# Every drone of the fleet's scenario (its link: dds entries) live on the server: a spectator
-# reads the TeamState frames; the last one must list each drone, none lost.
+# Every drone of the fleet's scenario (its link: dds entries) live on the server at https port
+# $1: a spectator reads the TeamState frames; the last one must list each drone, none lost.
 ids=$(docker run --rm --entrypoint sh "$tag" -c "grep -o '{id: [^,]*,.*link: dds' /etc/flockxr/scenarios/fleet.yaml | cut -d' ' -f2 | tr -d ,")
 [ -n "$ids" ] || fail "no link: dds drone in the fleet's scenario"
-live=""
-for _ in $(seq 1 6); do
-  "$client" --tls --port "$port" --role spectator --duration 3 --quiet --record-drones "$work/drones.csv" > "$work/client.log" 2>&1 \
-    || fail "flockxr-client failed: $(cat "$work/client.log")"
-  last_time=$(tail -1 "$work/drones.csv" | cut -d, -f2)
-  live=$(awk -F, -v t="$last_time" 'NR > 1 && $2 == t && $8 == 0 { print $4 }' "$work/drones.csv" | sort | tr '\n' ' ')
-  all=1
-  for id in $ids; do grep -qw "$id" <<< "$live" || all=0; done
-  [ $all -eq 1 ] && break
-done
-[ $all -eq 1 ] || fail "not every drone of the fleet is live on the server: live '$live', expected '$(echo $ids)'"
-echo "every drone of the fleet live on the server over DDS: $live"
+expect_drones_live() {
+  local live="" all=0 last_time id _
+  for _ in $(seq 1 6); do
+    "$client" --tls --port "$1" --role spectator --duration 3 --quiet --record-drones "$work/drones.csv" > "$work/client.log" 2>&1 \
+      || fail "flockxr-client failed: $(cat "$work/client.log")"
+    last_time=$(tail -1 "$work/drones.csv" | cut -d, -f2)
+    live=$(awk -F, -v t="$last_time" 'NR > 1 && $2 == t && $8 == 0 { print $4 }' "$work/drones.csv" | sort | tr '\n' ' ')
+    all=1
+    for id in $ids; do grep -qw "$id" <<< "$live" || all=0; done
+    [ $all -eq 1 ] && break
+  done
+  [ $all -eq 1 ] || fail "not every drone of the fleet is live on the server: live '$live', expected '$(echo $ids)'"
+  echo "every drone of the fleet live on the server over DDS: $live"
+}
+expect_drones_live "$port"
 
 # A clean stop: SIGTERM, each program exits 0 within docker stop's grace time.
 for c in "$name-fleet" "$name-server"; do
@@ -130,4 +139,37 @@ for c in "$name-fleet" "$name-server"; do
   [ "$code" = "0" ] || fail "$c exited $code on docker stop"
   echo "$c stopped cleanly in $(since "$t") s"
 done
+# Compose: the same image, the compose file as a user runs it (its own network, port published).
+if docker compose version >/dev/null 2>&1; then
+  compose=(docker compose)
+else
+  if ! command -v docker-compose >/dev/null; then
+    apt-get update -qq >/dev/null || true
+    apt_install docker-compose || fail "cannot install Debian's docker-compose"
+  fi
+  compose=(docker-compose)
+fi
+compose+=(-p "$project" -f "$src/deploy/compose.yaml")
+echo "compose: $("${compose[@]}" version 2>/dev/null | head -1)"
+cport=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
+t=$(now)
+FLOCKXR_IMAGE="$tag" FLOCKXR_HTTPS_PORT="$cport" "${compose[@]}" up -d --no-build > "$work/compose.log" 2>&1 \
+  || { cat "$work/compose.log"; fail "compose up failed"; }
+for _ in $(seq 1 120); do curl -fsSk --max-time 2 "https://127.0.0.1:$cport/healthz" >/dev/null 2>&1 && break; sleep 0.5; done
+[ "$(curl -fsSk --max-time 5 "https://127.0.0.1:$cport/healthz")" = "ok" ] \
+  || { "${compose[@]}" logs --tail 40 2>&1; fail "compose: /healthz on the published port $cport did not answer ok"; }
+echo "compose: /healthz on the published port $(since "$t") s after up"
+expect_drones_live "$cport"
+echo "compose: every drone live $(since "$t") s after up"
+t=$(now)
+FLOCKXR_IMAGE="$tag" FLOCKXR_HTTPS_PORT="$cport" "${compose[@]}" stop --timeout 10 > "$work/compose.log" 2>&1 \
+  || { cat "$work/compose.log"; fail "compose stop failed"; }
+for c in $(docker ps -a -q --filter "label=com.docker.compose.project=$project"); do
+  code="$(docker inspect -f '{{.State.ExitCode}} {{.Name}}' "$c")"
+  [ "${code%% *}" = "0" ] || fail "compose: ${code#* } exited ${code%% *} on stop"
+done
+FLOCKXR_IMAGE="$tag" FLOCKXR_HTTPS_PORT="$cport" "${compose[@]}" down --timeout 5 > "$work/compose.log" 2>&1 \
+  || { cat "$work/compose.log"; fail "compose down failed"; }
+compose=()
+echo "compose: stopped cleanly, project removed in $(since "$t") s"
 echo "container: 1 passed, 0 failed"

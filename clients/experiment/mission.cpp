@@ -42,6 +42,8 @@ RunLog run_mission(const sim::Scenario& sc, Condition condition, unsigned seed, 
 
   planner::PlannerConfig planner_config = sc.planner;
   if (condition == Condition::kBaseline) planner_config.rho_usr = 0.0;
+  // Offline, the search is bounded by its expansions alone: a run repeats under any load.
+  planner_config.wall_clock_budget = false;
   const planner::Planner planner(planner_config);
   map::OccupancyMap map(sc.map);
   // The server's loop: the same round, its plans and its local copy of the map answered at once.

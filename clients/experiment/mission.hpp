@@ -56,8 +56,9 @@ struct MissionOptions {
 /// the plans into commands, its plan requests and map queries answered at once; the drones'
 /// dynamics follow the commands. As in a session, the team first settles with nobody holding
 /// control (every drone below 0.05 m/s, 1-10 s); the run's clock and samples start when the
-/// operator takes control, where a client's measurement through the server starts. Deterministic for a seed while no plan hits the planner's
-/// max_time_ms (a loaded machine can make a search stop earlier).
+/// operator takes control, where a client's measurement through the server starts. The
+/// planner's search is bounded by max_expansions only (PlannerConfig::wall_clock_budget off),
+/// so a run is deterministic for a scenario, condition and seed, under any load.
 RunLog run_mission(const sim::Scenario& scenario, Condition condition, unsigned seed, const MissionOptions& options = {});
 
 }  // namespace flockxr::experiment

@@ -125,7 +125,7 @@ int main(int argc, char** argv) {
   CLI::App app{"Tests the paper's claim (baseline: J_usr off, shared control: J_usr on) on a seeded family of scenes, "
                "and the paper's scene's sensitivity to its parameters."};
   std::string out_dir, scenario_path = FLOCKXR_DEFAULT_SCENARIO;
-  int scenes = 0, seeds = 3, family_seed = 1;
+  int scenes = 0, seeds = 3, family_seed = 1, only_scene = -1;
   unsigned jobs = std::max(2u, std::thread::hardware_concurrency());
   bool sensitivity = false, trace = false;
   double min_success = 0.0;
@@ -136,6 +136,8 @@ int main(int argc, char** argv) {
   app.add_option("--family", scenes, "Scenes of the family to fly (0: none)")->check(CLI::Range(0, 1000));
   app.add_option("--seeds", seeds, "Seeds per scene and condition")->check(CLI::Range(1, 100))->capture_default_str();
   app.add_option("--family-seed", family_seed, "Seed that draws the family")->check(CLI::Range(0, 1 << 30))->capture_default_str();
+  app.add_option("--scene", only_scene, "Fly only this scene of the family (its index, as in runs.csv), to reproduce a run")
+      ->check(CLI::Range(0, 999));
   app.add_option("--jobs", jobs, "Runs flown at once")->check(CLI::Range(1, 64))->capture_default_str();
   app.add_flag("--trace", trace, "Also write DIR/traces/<group>_<scene>_<condition>_<seed>.csv with every sample");
   app.add_flag("--sensitivity", sensitivity, "Also fly the sensitivity table on the scenario's own scene");
@@ -205,16 +207,23 @@ int main(int argc, char** argv) {
       std::cerr << "flockxr-study: " << family.error << "\n";
       return 2;
     }
+    if (only_scene >= scenes) {
+      std::cerr << "flockxr-study: --scene " << only_scene << " is not in a family of " << scenes << " scenes\n";
+      return 2;
+    }
     const auto person = sim::operator_config_from_script(base.operator_script);
-    std::vector<study::Job> list;
+    std::vector<sim::Scene> flown;
     for (const auto& scene : family.scenes)
+      if (only_scene < 0 || scene.index == static_cast<std::size_t>(only_scene)) flown.push_back(scene);
+    std::vector<study::Job> list;
+    for (const auto& scene : flown)
       for (int seed = 1; seed <= seeds; ++seed)
         for (const auto c : {experiment::Condition::kBaseline, experiment::Condition::kShared})
           list.push_back({"family", scene, study::scene_scenario(base, scene), person, c, static_cast<unsigned>(seed), false, ""});
     name_traces(list);
     const auto runs = study::fly_all(list, jobs, "family");
     if (trace_errors(runs)) return 1;
-    if (auto e = study::write_family_report(out_dir, family.scenes, runs, command, 1); !e.empty()) {
+    if (auto e = study::write_family_report(out_dir, flown, runs, command, 1); !e.empty()) {
       std::cerr << "flockxr-study: " << e << "\n";
       return 1;
     }

@@ -56,7 +56,7 @@ planner:                         # Section IV-B
   z_max_m: 1.4
   unknown_is_free: true
   max_expansions: 5000
-  max_time_ms: 100
+  max_time_ms: 100               # the server's wall-clock budget; offline runs (experiment, study) use max_expansions only
 
 admittance:                      # eq. 4; p_c = p_r + e, M e'' + D e' + K e = F_usr + F_rep
   mass_kg: 2.0
@@ -98,6 +98,8 @@ team:                            # eq. 5-6, Section IV-B
   max_accel_mps2: 1.5
   max_speed_mps: 0.8
   agent_mass_kg: 1.5
+  obstacle_standoff_m: 0.2       # no command approaches a known voxel faster than it can stop this far from it
+  standoff_brake_mps2: 0.75      # ... braking at this (at most max_accel_mps2; the rest is for obstacles seen late)
 
 dynamics:                        # each drone's own flight controller and response
   position_gain: 4.0

@@ -81,14 +81,64 @@ TEST_CASE("in free space the plan is the straight, shortest-time lattice path") 
   REQUIRE(result.ok());
   // From rest with 0.5 m/s^2 for 1.3 s, v reaches 0.65 m/s; 1.3 m/s would break v_max = 1, so
   // the fastest lattice path accelerates once and cruises: 0.42, 1.27, 2.11, 2.96 m after
-  // 1 .. 4 primitives. Three cannot come within 0.5 m of x = 3.
-  CHECK(result.trajectory.primitives().size() == 4);
-  CHECK(result.stats.duration_s == doctest::Approx(5.2));
+  // 1 .. 4 primitives. Three cannot come within 0.5 m of x = 3. Two more of one duration take
+  // it from 2.96 m at 0.65 m/s to the goal at rest.
+  const auto& primitives = result.trajectory.primitives();
+  REQUIRE(primitives.size() == 6);
+  for (std::size_t i = 0; i < 4; ++i) CHECK(primitives[i].duration_s == doctest::Approx(1.3));
+  CHECK(primitives[4].duration_s == doctest::Approx(primitives[5].duration_s));
+  CHECK(result.stats.duration_s == doctest::Approx(5.2 + 2.0 * primitives[4].duration_s));
   CHECK(max_abs_y(result.trajectory) == doctest::Approx(0.0));
   for (const State& s : result.trajectory.sample(0.1)) CHECK(s.p.z() == doctest::Approx(1.0));
-  CHECK((result.trajectory.at(1e9).p - Vector3d(3, 0, 1)).norm() <= 0.5);
+  CHECK(result.trajectory.at(1e9).p.isApprox(Vector3d(3, 0, 1), 1e-9));
+  check_limits(result.trajectory, untimed());
   CHECK(result.stats.user_alignment == 0.0);
-  CHECK(result.stats.total_cost == doctest::Approx(result.stats.effort + 1.5 * 5.2));
+  CHECK(result.stats.total_cost == doctest::Approx(result.stats.effort + 1.5 * result.stats.duration_s));
+}
+
+TEST_CASE("a plan that reaches the final goal ends at it, at rest, also from a start within the goal's tolerance") {
+  map::OccupancyMap map;
+  const Planner planner(untimed());
+  // GIVEN a wall beside the way, so the tail keeps the clearance too
+  sim::World world({sim::Box{Vector3d(0.5, 0.7, 0), Vector3d(2.5, 1.0, 2)}}, {}, false);
+  test::scan_around(map, world, Vector3d(0, 0, 1));
+  for (const Vector3d& goal : {Vector3d(2.3, 0.1, 1.1), Vector3d(1.2, -0.4, 0.9)}) {
+    const auto result = planner.plan(from_rest(Vector3d(0, 0, 1), goal), map);
+    REQUIRE(result.ok());
+    const State end = result.trajectory.at(1e9);
+    CHECK((end.p - goal).norm() < 1e-9);
+    CHECK(end.v.norm() < 1e-9);
+    check_limits(result.trajectory, untimed());
+    CHECK(clearance(result.trajectory, world) >= untimed().robot_radius_m - 0.1);
+  }
+  // WHEN the team starts 0.4 m from the goal (inside the planner's 0.5 m), moving
+  // THEN the plan is not empty: it takes the team to the goal and stops there
+  PlanRequest near = from_rest(Vector3d(2.0, 0.0, 1.0), Vector3d(2.3, 0.1, 1.1));
+  near.start.v = Vector3d(0.2, -0.1, 0);
+  const auto result = planner.plan(near, map);
+  REQUIRE(result.has_trajectory());
+  CHECK((result.trajectory.at(1e9).p - near.final_goal).norm() < 1e-9);
+  CHECK(result.trajectory.at(0).v.isApprox(near.start.v));
+  // A far goal (projected on the horizon) keeps the lattice's end: the team replans before it
+  const auto far = planner.plan(from_rest(Vector3d(0, 0, 1), Vector3d(30, 0, 1)), map);
+  CHECK((far.trajectory.at(1e9).p - far.virtual_goal).norm() > 1e-3);
+}
+
+TEST_CASE("without the wall-clock budget only the expansions bound the search: a plan repeats under any load") {
+  map::OccupancyMap map;
+  sim::World world({sim::Box{Vector3d(1.5, -1.0, 0), Vector3d(1.8, 1.0, 2)}}, {}, false);
+  test::scan_around(map, world, Vector3d(0, 0, 1));
+  PlannerConfig c = untimed();
+  c.max_time_ms = 1e-6;  // any search runs longer than this
+  c.wall_clock_budget = false;
+  const auto a = Planner(c).plan(from_rest(Vector3d(0, 0, 1), Vector3d(3, 0, 1)), map);
+  const auto b = Planner(untimed()).plan(from_rest(Vector3d(0, 0, 1), Vector3d(3, 0, 1)), map);
+  REQUIRE(a.ok());
+  CHECK(a.stats.expansions == b.stats.expansions);
+  CHECK(same_primitives(a.trajectory, b.trajectory));
+  // WITH the wall-clock budget the same tiny limit cuts the search short
+  c.wall_clock_budget = true;
+  CHECK(Planner(c).plan(from_rest(Vector3d(0, 0, 1), Vector3d(3, 0, 1)), map).stats.expansions < a.stats.expansions);
 }
 
 TEST_CASE("a far goal is projected onto the horizon") {

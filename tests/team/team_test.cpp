@@ -158,3 +158,87 @@ TEST_CASE("a replan trigger on the pull fires on a turn or a change, and a zero 
   CHECK_FALSE(pull_changed(Vector3d(0, 2.0, 0), planned, 0.0, 100.0));
   CHECK_FALSE(pull_changed(Vector3d(-2.0, 3.0, 0), planned, 0.0, 0.0));
 }
+
+namespace {
+
+/// A wall of 0.2 m voxels whose surface is the plane x = 1.0 (centres at x = 1.1), y and z in [-2, 3].
+std::vector<Vector3d> wall_at_x1() {
+  std::vector<Vector3d> voxels;
+  for (double y = -1.9; y < 3.0; y += 0.2)
+    for (double z = 0.5; z < 2.0; z += 0.2) voxels.emplace_back(1.1, y, z);
+  return voxels;
+}
+
+/// Flies a triangle that arrives at 0.65 m/s (its leading drone first) at a migration point
+/// that has stopped 0.45 m in front of the wall, the way a plan that ends at the planner's
+/// clearance stops it; the two trailing drones close up behind the braking leader and eq. 5's
+/// cohesion pushes it on. Returns the leader's smallest distance to the wall's surface [m],
+/// checking the limits at every step.
+double leader_closest_to_wall(const TeamConfig& c) {
+  TeamController team(c);
+  const auto wall = wall_at_x1();
+  const Vector3d v0(0.65, 0, 0);
+  std::vector<AgentState> agents{{Vector3d(0.1, 0, 1), v0}, {Vector3d(-0.6, 0.4, 1), v0}, {Vector3d(-0.6, -0.4, 1), v0}};
+  const Vector3d p_c(0.55, 0, 1);
+  double closest = 1e9;
+  for (int k = 0; k < 50 * 10; ++k) {
+    std::vector<std::optional<NearestObstacle>> nearest;
+    for (const auto& a : agents) nearest.push_back(nearest_obstacle(a.p, wall, 0.2, 0.3, 1.0));
+    const auto cmds = team.step(agents, p_c, Vector3d::Zero(), {}, 0.02, nearest);
+    for (const auto& cmd : cmds) {
+      CHECK(cmd.a.norm() <= c.max_accel_mps2 + 1e-9);
+      CHECK(cmd.v.norm() <= c.max_speed_mps + 1e-9);
+    }
+    follow(agents, cmds);
+    for (const auto& a : agents) closest = std::min(closest, 1.0 - a.p.x());
+  }
+  return closest;
+}
+
+}  // namespace
+
+TEST_CASE("the nearest obstacle is the nearest voxel's surface above the floor, within the reach") {
+  const std::vector<Vector3d> voxels{{1.1, 0, 1}, {0.5, 0, 0.1}, {0, 2.0, 1}};
+  const auto o = nearest_obstacle(Vector3d(0, 0, 1), voxels, 0.2, 0.3, 1.5);
+  REQUIRE(o);
+  CHECK(o->distance_m == doctest::Approx(1.0));  // the floor voxel at 0.5 m does not count
+  CHECK(o->away.isApprox(Vector3d(-1, 0, 0)));
+  // A voxel's cube, not its sphere: off its face's centre the face is still as near
+  const auto face = nearest_obstacle(Vector3d(0, 0.08, 1.08), voxels, 0.2, 0.3, 1.5);
+  REQUIRE(face);
+  CHECK(face->distance_m == doctest::Approx(1.0));
+  CHECK_FALSE(nearest_obstacle(Vector3d(0, 0, 1), voxels, 0.2, 0.3, 0.9));
+}
+
+TEST_CASE("the standoff brakes an approach to stop short, within the acceleration limit, and leaves other motion alone") {
+  const NearestObstacle wall_ahead{0.5, Vector3d(-1, 0, 0)};  // the obstacle lies ahead along +x
+  // GIVEN an approach at 0.68 m/s, 0.5 m from the obstacle (a stop at 0.75 m/s^2 needs
+  // 0.31 m), eq. 5 pushing on at 0.5 m/s^2 and sideways at 0.3 m/s^2
+  const Vector3d a = hold_standoff(Vector3d(0.5, 0.3, 0), Vector3d(0.68, 0, 0), wall_ahead, 0.2, 0.75, 1.5, 0.02);
+  // THEN it brakes onto the envelope sqrt(2 0.75 0.3) and keeps the sideways part
+  CHECK(a.x() < 0.0);
+  CHECK(0.68 + a.x() * 0.02 == doctest::Approx(std::sqrt(2.0 * 0.75 * 0.3)));
+  CHECK(a.y() == doctest::Approx(0.3));
+  // GIVEN an approach at 0.8 m/s, far off the envelope THEN it brakes at the limit, nothing left sideways
+  const Vector3d hard = hold_standoff(Vector3d(1.0, 0.3, 0), Vector3d(0.8, 0, 0), wall_ahead, 0.2, 0.75, 1.5, 0.02);
+  CHECK(hard.isApprox(Vector3d(-1.5, 0, 0)));
+  // GIVEN slow enough to stop in time, or moving away or across THEN nothing changes
+  CHECK(hold_standoff(Vector3d(1.0, 0, 0), Vector3d(0.3, 0, 0), wall_ahead, 0.2, 0.75, 1.5, 0.02).isApprox(Vector3d(1.0, 0, 0)));
+  CHECK(hold_standoff(Vector3d(-1.0, 0, 0), Vector3d(-0.8, 0, 0), wall_ahead, 0.2, 0.75, 1.5, 0.02).isApprox(Vector3d(-1.0, 0, 0)));
+  CHECK(hold_standoff(Vector3d(0, 1.0, 0), Vector3d(0, 0.8, 0), wall_ahead, 0.2, 0.75, 1.5, 0.02).isApprox(Vector3d(0, 1.0, 0)));
+  // GIVEN no obstacle known THEN nothing changes
+  CHECK(hold_standoff(Vector3d(1.0, 0, 0), Vector3d(0.8, 0, 0), std::nullopt, 0.2, 0.75, 1.5, 0.02).isApprox(Vector3d(1.0, 0, 0)));
+}
+
+TEST_CASE("a team closing up behind its braking leader does not push the leader into the wall ahead") {
+  TeamConfig c;
+  c.max_accel_mps2 = 1.5;
+  c.max_speed_mps = 0.8;
+  // WITHOUT the standoff eq. 5's cohesion drives the leader to within 0.15 m of the wall (the
+  // study's collision, docs/EXPERIMENT.md) ...
+  TeamConfig off = c;
+  off.obstacle_standoff_m = 0.0;
+  CHECK(leader_closest_to_wall(off) < 0.15);
+  // ... WITH it the leader stops at the standoff (a step's travel of tolerance)
+  CHECK(leader_closest_to_wall(c) >= c.obstacle_standoff_m - 0.02);
+}

@@ -144,6 +144,7 @@ class Search {
       node.closed = true;
       if ((node.state.p - goal_).norm() <= c_.goal_tolerance_m) {
         finish(result, top.node);
+        end_at_goal(result);
         st.search_ms = ms_since(t0);
         return result;
       }
@@ -151,7 +152,7 @@ class Search {
       if (st.expansions >= c_.max_expansions) {
         return partial(result, "the goal was not reached within " + std::to_string(c_.max_expansions) + " expansions", t0);
       }
-      if ((st.expansions & 31u) == 0 && ms_since(t0) > c_.max_time_ms) {
+      if (c_.wall_clock_budget && (st.expansions & 31u) == 0 && ms_since(t0) > c_.max_time_ms) {
         return partial(result, "the goal was not reached within " + std::to_string(c_.max_time_ms) + " ms", t0);
       }
       ++st.expansions;
@@ -271,6 +272,43 @@ class Search {
     st.proximity = goal.proximity;
     st.user_alignment = goal.user;
     st.total_cost = goal.g;
+  }
+
+  /// A plan that reached the final goal within the tolerance goes on to the goal itself and
+  /// stops there: two primitives of one duration T per axis (accelerate, then brake to rest
+  /// at the goal), the shortest T of 0.5 dt, dt, ..., 4 dt that keeps the limits and the
+  /// clearance. Without it a plan may end up to goal_tolerance_m short, the team settles
+  /// there a little off, outside the loop's own tolerance of the goal, and every replan from a
+  /// start within the tolerance returns an empty plan: the run stalls. Only under
+  /// acceleration control and when the goal searched is the final goal (not a virtual goal on
+  /// the horizon, nor one moved because it was unreachable); otherwise the plan is unchanged.
+  void end_at_goal(PlanResult& result) const {
+    if (c_.control != ControlOrder::kAcceleration || (goal_ - r_.final_goal).norm() > 1e-9) return;
+    const bool empty = result.trajectory.empty();
+    State from = empty ? r_.start : result.trajectory.at(result.trajectory.duration_s());
+    from.a.setZero();
+    if ((from.p - goal_).norm() < 1e-6 && from.v.norm() < 1e-6) return;
+    for (int k = 1; k <= 8; ++k) {
+      const double T = 0.5 * k * c_.primitive_duration_s;
+      // Per axis: v1 = dp / T - v0 / 2 reaches the goal at rest after the second primitive.
+      const Eigen::Vector3d v1 = (goal_ - from.p) / T - 0.5 * from.v;
+      const Primitive first{from, (v1 - from.v) / T, T, ControlOrder::kAcceleration};
+      const Primitive second{first.end(), -v1 / T, T, ControlOrder::kAcceleration};
+      if (!is_feasible(first, c_.v_max_mps, c_.a_max_mps2) || !is_feasible(second, c_.v_max_mps, c_.a_max_mps2)) continue;
+      double proximity = 0.0;
+      if (!check_path(first, first.end().p, empty, proximity) || !check_path(second, goal_, false, proximity)) continue;
+      std::vector<Primitive> primitives = result.trajectory.primitives();
+      primitives.push_back(first);
+      primitives.push_back(second);
+      result.trajectory = Trajectory(std::move(primitives));
+      PlanStats& st = result.stats;
+      const double effort = control_effort(first) + control_effort(second);
+      st.effort += effort;
+      st.duration_s = result.trajectory.duration_s();
+      st.proximity += proximity;
+      st.total_cost += effort + c_.rho * 2.0 * T + c_.rho_c * proximity;
+      return;
+    }
   }
 
   /// The weights of eq. 2 for primitives leaving a state at `depth`, computed once per depth.

@@ -54,7 +54,11 @@ struct PlannerConfig {
   bool unknown_is_free = true;
   /// Search budgets: the search stops with a reason when either runs out.
   std::size_t max_expansions = 20000;
-  double max_time_ms = 100.0;
+  double max_time_ms = 100.0;  ///< wall-clock [ms]; only while wall_clock_budget
+  /// True: max_time_ms bounds the search too (a server answering in time). False: only
+  /// max_expansions does, so a plan depends on its request and map alone and an offline run
+  /// (the experiment, the study) repeats bit for bit however loaded the machine is.
+  bool wall_clock_budget = true;
 };
 
 /// Empty when `config` is usable, otherwise the reason it is not.

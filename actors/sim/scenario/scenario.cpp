@@ -162,6 +162,8 @@ void read_control(Section& root, team::ControlLoopConfig& c) {
     s.read("max_accel_mps2", t.max_accel_mps2);
     s.read("max_speed_mps", t.max_speed_mps);
     s.read("agent_mass_kg", t.agent_mass_kg);
+    s.read("obstacle_standoff_m", t.obstacle_standoff_m);
+    s.read("standoff_brake_mps2", t.standoff_brake_mps2);
     s.finish();
     if (const char* why = team::validate(t); why[0] != '\0') s.fail("", why);
   }

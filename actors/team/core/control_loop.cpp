@@ -29,6 +29,17 @@ Eigen::Vector3d ControlLoop::repulsion_at(const Eigen::Vector3d& p, const VoxelS
   return admittance::repulsion_force(p, scratch_, law);
 }
 
+std::optional<NearestObstacle> ControlLoop::nearest_at(const Eigen::Vector3d& p, const VoxelSource* voxels) {
+  const TeamConfig& t = config_.team;
+  if (voxels == nullptr || !(t.obstacle_standoff_m > 0.0)) return std::nullopt;
+  // Farther than a stop from full speed beyond the standoff, an obstacle cannot be reached.
+  const double reach = t.obstacle_standoff_m + t.max_speed_mps * t.max_speed_mps / (2.0 * t.standoff_brake_mps2) + 0.1;
+  const double voxel = config_.agent_repulsion.voxel_size_m;
+  scratch_.clear();
+  voxels->occupied_within(p, reach + voxel, scratch_);
+  return nearest_obstacle(p, scratch_, voxel, config_.agent_repulsion.ground_height_m, reach);
+}
+
 ControlStep ControlLoop::step(std::span<const AgentState> agents, const std::optional<Marker>& marker,
                               const VoxelSource* voxels, double dt) {
   ControlStep out;
@@ -69,8 +80,18 @@ ControlStep ControlLoop::step(std::span<const AgentState> agents, const std::opt
   }
 
   agent_repulsion_.resize(agents.size());
-  for (std::size_t i = 0; i < agents.size(); ++i) agent_repulsion_[i] = repulsion_at(agents[i].p, voxels, config_.agent_repulsion);
-  out.commands = team_.step(agents, out.p_c, out.v_c, agent_repulsion_, dt);
+  nearest_.resize(agents.size());
+  const auto previous = team_.commands();
+  for (std::size_t i = 0; i < agents.size(); ++i) {
+    agent_repulsion_[i] = repulsion_at(agents[i].p, voxels, config_.agent_repulsion);
+    // The standoff holds for the drone and for its command (the reference the law integrates):
+    // the nearer of the two obstacles they see.
+    nearest_[i] = nearest_at(agents[i].p, voxels);
+    if (previous.size() == agents.size())
+      if (auto o = nearest_at(previous[i].p, voxels); o && (!nearest_[i] || o->distance_m < nearest_[i]->distance_m))
+        nearest_[i] = o;
+  }
+  out.commands = team_.step(agents, out.p_c, out.v_c, agent_repulsion_, dt, nearest_);
   return out;
 }
 

@@ -97,6 +97,8 @@ class ControlLoop {
  private:
   Eigen::Vector3d repulsion_at(const Eigen::Vector3d& p, const VoxelSource* voxels,
                                const admittance::RepulsionConfig& law);
+  /// The nearest known obstacle within the standoff's braking reach of `p` [m].
+  std::optional<NearestObstacle> nearest_at(const Eigen::Vector3d& p, const VoxelSource* voxels);
 
   ControlLoopConfig config_;
   admittance::AdmittanceController admittance_;
@@ -106,6 +108,7 @@ class ControlLoop {
   bool holding_ = false;  ///< the last step had no marker
   std::vector<Eigen::Vector3d> scratch_;
   std::vector<Eigen::Vector3d> agent_repulsion_;
+  std::vector<std::optional<NearestObstacle>> nearest_;
 };
 
 }  // namespace flockxr::team

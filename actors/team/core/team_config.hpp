@@ -19,6 +19,13 @@ struct TeamConfig {
   double agent_mass_kg = 1.5;
   /// A command that drifted farther than this from the measured drone restarts from it [m].
   double max_command_drift_m = 0.5;
+  /// No command approaches a known obstacle (an occupied voxel's surface) faster than it can
+  /// stop this far from it [m] (hold_standoff); <= 0 switches the standoff off. The study's
+  /// collision distance (0.15 m, centre to true surface) plus room for the drone's tracking error.
+  double obstacle_standoff_m = 0.2;
+  /// The deceleration the standoff plans its stops with [m/s^2], at most max_accel_mps2: the
+  /// rest of max_accel_mps2 is left for an obstacle seen late.
+  double standoff_brake_mps2 = 0.75;
 };
 
 /// Empty when usable, otherwise the reason.

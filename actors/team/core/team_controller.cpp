@@ -20,6 +20,9 @@ const char* validate(const TeamConfig& c) {
   if (!positive(c.max_accel_mps2) || !positive(c.max_speed_mps) || !positive(c.agent_mass_kg) ||
       !positive(c.max_command_drift_m))
     return "limits and mass must be > 0";
+  if (!std::isfinite(c.obstacle_standoff_m)) return "obstacle_standoff_m must be finite";
+  if (!positive(c.standoff_brake_mps2) || c.standoff_brake_mps2 > c.max_accel_mps2)
+    return "standoff_brake_mps2 must be > 0 and at most max_accel_mps2";
   return "";
 }
 
@@ -50,7 +53,8 @@ void TeamController::reset(std::span<const AgentState> agents) {
 
 std::span<const AgentCommand> TeamController::step(std::span<const AgentState> agents, const Eigen::Vector3d& p_c,
                                                    const Eigen::Vector3d& v_c,
-                                                   std::span<const Eigen::Vector3d> repulsion_n, double dt) {
+                                                   std::span<const Eigen::Vector3d> repulsion_n, double dt,
+                                                   std::span<const std::optional<NearestObstacle>> nearest) {
   if (agents.size() != commands_.size()) reset(agents);
   if (!(dt > 0.0) || !std::isfinite(dt) || !p_c.allFinite() || !v_c.allFinite()) return commands_;
   const std::size_t n = agents.size();
@@ -78,6 +82,9 @@ std::span<const AgentCommand> TeamController::step(std::span<const AgentState> a
     a += c.consensus_gain * velocity_sum;
     if (i < repulsion_n.size() && repulsion_n[i].allFinite()) a += repulsion_n[i] / c.agent_mass_kg;
     accelerations_[i] = clamp_norm(a, c.max_accel_mps2);
+    if (i < nearest.size() && c.obstacle_standoff_m > 0.0)
+      accelerations_[i] = hold_standoff(accelerations_[i], me.v, nearest[i], c.obstacle_standoff_m, c.standoff_brake_mps2,
+                                        c.max_accel_mps2, dt);
   }
   for (std::size_t i = 0; i < n; ++i) {
     AgentCommand& cmd = commands_[i];

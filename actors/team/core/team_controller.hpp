@@ -1,10 +1,12 @@
 #pragma once
 
 #include "team/core/neighbor_grid.hpp"
+#include "team/core/obstacle_standoff.hpp"
 #include "team/core/team_config.hpp"
 
 #include <Eigen/Core>
 
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -32,7 +34,9 @@ struct AgentCommand {
 /// gains mean what the paper's mean), and every drone's controller tracks its reference. A
 /// reference farther than max_command_drift_m from its measured drone (a real drone held
 /// back, a gust) restarts from the drone, so the team never commands what a drone cannot
-/// follow. Every command keeps |v| <= max_speed_mps and |a| <= max_accel_mps2, and between
+/// follow. Given each drone's nearest known obstacle, no command approaches it faster than it
+/// can stop obstacle_standoff_m from it (hold_standoff): the cohesion of a team that closes up
+/// behind a braking drone cannot push that drone into what lies ahead. Every command keeps |v| <= max_speed_mps and |a| <= max_accel_mps2, and between
 /// restarts its velocity changes by at most max_accel_mps2 per second and its position by
 /// exactly v dt.
 class TeamController {
@@ -42,10 +46,12 @@ class TeamController {
 
   /// One step of `dt_s` [s] for `agents`, toward migration point `p_c` [m] moving at `v_c`
   /// [m/s], with per-agent repulsion forces `repulsion_n` [N] (empty: none; otherwise one per
-  /// agent). When the number of agents changes, every command restarts from its drone.
+  /// agent), and each agent's nearest known obstacle `nearest` (empty: none known; otherwise
+  /// one per agent) that its command keeps its standoff from. When the number of agents
+  /// changes, every command restarts from its drone.
   std::span<const AgentCommand> step(std::span<const AgentState> agents, const Eigen::Vector3d& p_c,
                                      const Eigen::Vector3d& v_c, std::span<const Eigen::Vector3d> repulsion_n,
-                                     double dt_s);
+                                     double dt_s, std::span<const std::optional<NearestObstacle>> nearest = {});
 
   /// Commands restart from the measured states (e.g. after a hold), their speed within the cap.
   void reset(std::span<const AgentState> agents);

@@ -123,6 +123,10 @@ operator:                        # the scripted operator of Fig. 3
   # "applies larger pulls" to get the team through the gap (Section IV-D): at the gap's mouth
   # F_rep on p_c (eq. 3, F_s 25 N) is ~7.6 N, more than Kp x 1.2 m = 7.2 N (cause 2).
   leash_m: 2.0
+  suggestion:                    # the operator model of flockxr-study (both conditions), not the steps below
+    within_m: 1.25               # its moment: the barycentre's true clearance first falls below this [m]
+    ahead_m: 2.5                 # it sends the marker to the safer route's point this far ahead of the team [m]
+    clearance_m: 1.0             # the safer route keeps this clearance where the scene allows it [m]
   steps:
     # t ~ 2-8 s: drags the team along the plan the planner offers
     - {kind: follow_plan, lead_m: 1.5, speed_mps: 0.4, duration_s: 6.0}

@@ -1,5 +1,6 @@
 #include "sim/core/depth_sensor.hpp"
 #include "sim/core/drone_dynamics.hpp"
+#include "sim/core/plan_following_operator.hpp"
 #include "sim/core/scripted_operator.hpp"
 #include "sim/core/world.hpp"
 #include "admittance/core/repulsion.hpp"
@@ -126,6 +127,32 @@ TEST_CASE("the paper's scenario file loads with its parameters") {
   CHECK(s.map.resolution_m == 0.2);
   CHECK(s.world.boxes().size() == 2);
   CHECK_FALSE(s.operator_script.steps.empty());
+}
+
+TEST_CASE("the operator model's suggestion and the team's standoff are scenario keys, checked with reasons") {
+  const std::string head = "goal: [1, 2, 3]\ndrones: [{position: [0, 0, 1]}]\n";
+  auto r = parse_scenario(head + "operator: {suggestion: {within_m: 0.9, ahead_m: 3.0, clearance_m: 0.8}}\n"
+                                 "team: {obstacle_standoff_m: 0.3, standoff_brake_mps2: 0.5}\n");
+  REQUIRE_MESSAGE(r.scenario.has_value(), r.error);
+  const auto person = operator_config_from_script(r.scenario->operator_script);
+  CHECK(person.suggest_within_m == 0.9);
+  CHECK(person.suggest_ahead_m == 3.0);
+  CHECK(person.safe_clearance_m == 0.8);
+  CHECK(r.scenario->control.team.obstacle_standoff_m == 0.3);
+  CHECK(r.scenario->control.team.standoff_brake_mps2 == 0.5);
+  // Without them, the documented defaults
+  r = parse_scenario(head);
+  REQUIRE(r.scenario);
+  CHECK(operator_config_from_script(r.scenario->operator_script).suggest_within_m == 1.25);
+  CHECK(r.scenario->control.team.obstacle_standoff_m == 0.2);
+  r = parse_scenario(head + "operator: {suggestion: {within_m: 0}}\n");
+  CHECK(r.error.find("operator.suggestion.within_m: must be > 0") != std::string::npos);
+  r = parse_scenario(head + "operator: {suggestion: {ahead_m: far}}\n");
+  CHECK(r.error.find("operator.suggestion.ahead_m: expected a number") != std::string::npos);
+  r = parse_scenario(head + "operator: {suggestion: {clearance: 1.0}}\n");
+  CHECK(r.error.find("operator.suggestion.clearance: is not a known key") != std::string::npos);
+  r = parse_scenario(head + "team: {standoff_brake_mps2: 5.0}\n");
+  CHECK(r.error.find("team: standoff_brake_mps2 must be > 0 and at most max_accel_mps2") != std::string::npos);
 }
 
 TEST_CASE("a drone's link is sim by default or dds, and a DDS drone's id must name topics") {

@@ -10,6 +10,9 @@ PlanFollowingOperatorConfig operator_config_from_script(const OperatorScript& sc
   PlanFollowingOperatorConfig c = defaults;
   c.start_delay_s = script.start_delay_s;
   c.leash_m = script.leash_m;
+  c.suggest_within_m = script.suggestion.within_m;
+  c.suggest_ahead_m = script.suggestion.ahead_m;
+  c.safe_clearance_m = script.suggestion.clearance_m;
   const auto first = [&](OperatorStep::Kind kind) -> const OperatorStep* {
     for (const auto& step : script.steps)
       if (step.kind == kind) return &step;

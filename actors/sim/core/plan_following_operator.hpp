@@ -20,21 +20,17 @@ struct PlanFollowingOperatorConfig {
   double suggest_speed_mps = 0.5;  ///< hand speed toward the suggestion [m/s], > 0
   double suggest_timeout_s = 6.0;  ///< gives up reaching the suggestion after this [s]
   double hold_s = 2.0;             ///< then holds the marker there this long [s]
-  /// The moment: the operator suggests when the barycentre's true clearance first falls
-  /// below this [m] (the paper's scripted moment, t = 8 s, is at 1.24 m from the columns).
-  double suggest_within_m = 1.25;
-  /// The suggestion: the point of the safer route this far ahead of the barycentre's
-  /// projection on it (beyond the leash: the hand goes as far as the leash lets it) [m].
-  double suggest_ahead_m = 2.5;
-  /// The safer route keeps this much clearance where the scene allows it [m]: the team's
-  /// spread (~0.5 m) plus the planner's radius for the barycentre (0.5 m).
-  double safe_clearance_m = 1.0;
+  /// The moment, the suggestion's look-ahead and the safer route's clearance cap [m]: the
+  /// scenario's operator.suggestion (OperatorScript::Suggestion documents them).
+  double suggest_within_m = OperatorScript::Suggestion{}.within_m;
+  double suggest_ahead_m = OperatorScript::Suggestion{}.ahead_m;
+  double safe_clearance_m = OperatorScript::Suggestion{}.clearance_m;
   double route_cell_m = 0.05;  ///< cell of the safer route's grid [m]
 };
 
-/// The operator parameters a scenario's script gives: start delay and leash, lead and speed
-/// of its first plan-following step, speed, time-out and hold of its first waypoint; the
-/// rest keep `defaults`.
+/// The operator parameters a scenario's script gives: start delay and leash, the suggestion's
+/// moment, look-ahead and clearance, lead and speed of its first plan-following step, speed,
+/// time-out and hold of its first waypoint; the rest keep `defaults`.
 PlanFollowingOperatorConfig operator_config_from_script(const OperatorScript& script,
                                                         const PlanFollowingOperatorConfig& defaults = {});
 

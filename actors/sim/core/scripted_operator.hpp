@@ -31,6 +31,19 @@ struct OperatorScript {
   std::vector<OperatorStep> steps;
   double start_delay_s = 2.0;
   double leash_m = 1.0;
+  /// When and where the operator model (PlanFollowingOperator: flockxr-study, both conditions)
+  /// suggests the safer route; the scripted steps do not use it.
+  struct Suggestion {
+    /// Its moment: when the barycentre's true clearance first falls below this [m], > 0 (the
+    /// paper's scripted moment, t = 8 s, is at 1.24 m from the columns).
+    double within_m = 1.25;
+    /// Where: the point of the safer route this far ahead of the barycentre's projection on
+    /// it [m], > 0 (beyond the leash the hand goes as far as the leash lets it).
+    double ahead_m = 2.5;
+    /// The safer route keeps this clearance from the true geometry where the scene allows
+    /// it [m], > 0: the team's spread (~0.5 m) plus the planner's radius (0.5 m).
+    double clearance_m = 1.0;
+  } suggestion;
 };
 
 /// The scripted operator of the experiment and of headless clients.

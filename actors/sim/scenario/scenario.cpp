@@ -201,6 +201,16 @@ void read_operator(Section s, OperatorScript& c) {
   s.read("start_delay_s", c.start_delay_s);
   s.read("leash_m", c.leash_m);
   require_positive(s, "leash_m", c.leash_m);
+  {
+    Section suggestion(s.get("suggestion"), s.child("suggestion"));
+    suggestion.read("within_m", c.suggestion.within_m);
+    suggestion.read("ahead_m", c.suggestion.ahead_m);
+    suggestion.read("clearance_m", c.suggestion.clearance_m);
+    require_positive(suggestion, "within_m", c.suggestion.within_m);
+    require_positive(suggestion, "ahead_m", c.suggestion.ahead_m);
+    require_positive(suggestion, "clearance_m", c.suggestion.clearance_m);
+    suggestion.finish();
+  }
   s.for_each("steps", [&](Section& w) {
     OperatorStep step;
     std::string kind = "waypoint";

@@ -24,8 +24,8 @@ target_compile_definitions(flockxr_sim_tests PRIVATE FLOCKXR_SOURCE_DIR="${PROJE
 target_link_libraries(flockxr_sim_tests PRIVATE flockxr::sim flockxr::scenario flockxr_doctest_main flockxr::options)
 doctest_discover_tests(flockxr_sim_tests TEST_PREFIX "sim: ")
 
-# The experiment end to end (about 10 s).
-add_test(NAME "experiment: the paper's experiment writes its table and plots"
+# The experiment end to end, twice (about 15 s).
+add_test(NAME "experiment: the paper's experiment writes its table and plots and repeats bit for bit"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/experiment/experiment_test.sh $<TARGET_FILE:flockxr-experiment>)
 
 add_executable(flockxr_session_tests session/control_lease_test.cpp session/admission_test.cpp session/display_name_test.cpp)

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Runs flockxr-experiment on the paper's scenario (one seed) and checks what it writes:
-# the table's header and rows, both conditions reaching the goal, and the three plots.
+# the table's header and rows, both conditions reaching the goal, the three plots, and that
+# the same run twice gives the same metrics.
 set -euo pipefail
 exe="$1"
 out="$(mktemp -d)"
@@ -23,6 +24,11 @@ head -1 "$out/runs.csv" | grep -q ",bar_lateral_m,plan_lateral_m,max_pull_offset
 for c in baseline shared; do
   [ "$(head -1 "$out/trace_${c}_1.csv" | cut -d, -f1-3)" = "t_s,bar_x,bar_y" ] || { echo "bad trace_${c}_1.csv"; exit 1; }
 done
+# Offline runs are bounded by the planner's expansions, not the clock: a second run repeats the
+# first bit for bit, however loaded the machine.
+mkdir "$out/again"
+"$exe" --out "$out/again" --seeds 1 > "$out/again/log.txt"
+cmp "$out/runs.csv" "$out/again/runs.csv" || { echo "two identical runs gave different metrics"; exit 1; }
 # Bad input is refused with a reason and a non-zero exit.
 if "$exe" --out "$out" --scenario /nonexistent.yaml 2> "$out/err.txt"; then exit 1; fi
 grep -q "cannot be opened" "$out/err.txt"

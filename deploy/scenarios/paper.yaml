@@ -56,7 +56,7 @@ planner:                         # Section IV-B
   z_max_m: 1.4
   unknown_is_free: true
   max_expansions: 5000
-  max_time_ms: 100
+  max_time_ms: 100               # the server's wall-clock budget; offline runs (experiment, study) use max_expansions only
 
 admittance:                      # eq. 4; p_c = p_r + e, M e'' + D e' + K e = F_usr + F_rep
   mass_kg: 2.0
@@ -98,6 +98,8 @@ team:                            # eq. 5-6, Section IV-B
   max_accel_mps2: 1.5
   max_speed_mps: 0.8
   agent_mass_kg: 1.5
+  obstacle_standoff_m: 0.2       # no command approaches a known voxel faster than it can stop this far from it
+  standoff_brake_mps2: 0.75      # ... braking at this (at most max_accel_mps2; the rest is for obstacles seen late)
 
 dynamics:                        # each drone's own flight controller and response
   position_gain: 4.0
@@ -121,6 +123,10 @@ operator:                        # the scripted operator of Fig. 3
   # "applies larger pulls" to get the team through the gap (Section IV-D): at the gap's mouth
   # F_rep on p_c (eq. 3, F_s 25 N) is ~7.6 N, more than Kp x 1.2 m = 7.2 N (cause 2).
   leash_m: 2.0
+  suggestion:                    # the operator model of flockxr-study (both conditions), not the steps below
+    within_m: 1.25               # its moment: the barycentre's true clearance first falls below this [m]
+    ahead_m: 2.5                 # it sends the marker to the safer route's point this far ahead of the team [m]
+    clearance_m: 1.0             # the safer route keeps this clearance where the scene allows it [m]
   steps:
     # t ~ 2-8 s: drags the team along the plan the planner offers
     - {kind: follow_plan, lead_m: 1.5, speed_mps: 0.4, duration_s: 6.0}

@@ -5,15 +5,25 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <string>
+
+#include <unistd.h>
 
 using namespace flockxr;
 
 namespace {
-/// Writes `text` to a temporary file, with PAPER standing for the shipped scenario's path.
+/// This process's configuration file: ctest runs each test case as a process of its own, in
+/// parallel, so a shared name would let one test read another's file.
+std::filesystem::path config_file() {
+  return std::filesystem::temp_directory_path() / ("flockxr_server_config_test_" + std::to_string(::getpid()) + ".yaml");
+}
+
+/// Writes `text` to this process's configuration file, with PAPER standing for the shipped
+/// scenario's path.
 std::string write_config(std::string text) {
   const std::string paper = FLOCKXR_SOURCE_DIR "/deploy/scenarios/paper.yaml";
   for (auto at = text.find("PAPER"); at != std::string::npos; at = text.find("PAPER")) text.replace(at, 5, paper);
-  const auto path = (std::filesystem::temp_directory_path() / "flockxr_server_config_test.yaml").string();
+  const auto path = config_file().string();
   std::ofstream(path) << text;
   return path;
 }
@@ -50,7 +60,7 @@ TEST_CASE("server configuration errors name the key, and tokens come from the en
   unsetenv("FLOCKXR_LAB_OPERATOR_TOKEN");
   REQUIRE_MESSAGE(r.config.has_value(), r.error);
   CHECK(r.config->sessions[0].session.tokens.at(session::Role::kOperator) == "from-env");
-  std::filesystem::remove(std::filesystem::temp_directory_path() / "flockxr_server_config_test.yaml");
+  std::filesystem::remove(config_file());
 }
 
 TEST_CASE("the dds section sets the drone link's limits, and a DDS drone in two sessions is refused") {
@@ -68,7 +78,7 @@ TEST_CASE("the dds section sets the drone link's limits, and a DDS drone in two 
   r = server::load_server_config(
       write_config("sessions: [{name: a, scenario: " + mixed + "}, {name: b, scenario: " + mixed + "}]\n"));
   CHECK(r.error.find("the DDS drone 'drone0' is in another session too") != std::string::npos);
-  std::filesystem::remove(std::filesystem::temp_directory_path() / "flockxr_server_config_test.yaml");
+  std::filesystem::remove(config_file());
 }
 
 TEST_CASE("the transport's deadlines, caps and allowed origins come from limits and web") {
@@ -91,5 +101,5 @@ TEST_CASE("the transport's deadlines, caps and allowed origins come from limits 
   CHECK(r.error.find("web.allowed_origins: 'lab.example.org' is not an origin") != std::string::npos);
   r = server::load_server_config(write_config("limits: {hello_timeout_s: 0}\nsessions: [{name: a, scenario: PAPER}]\n"));
   CHECK(r.error.find("limits.hello_timeout_s: must be > 0") != std::string::npos);
-  std::filesystem::remove(std::filesystem::temp_directory_path() / "flockxr_server_config_test.yaml");
+  std::filesystem::remove(config_file());
 }

@@ -8,6 +8,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <string>
+
+#include <unistd.h>
 
 using namespace flockxr;
 
@@ -17,7 +20,9 @@ namespace {
 server::ServerConfigResult load(std::string text) {
   const std::string paper = FLOCKXR_SOURCE_DIR "/deploy/scenarios/paper.yaml";
   for (auto at = text.find("PAPER"); at != std::string::npos; at = text.find("PAPER")) text.replace(at, 5, paper);
-  const auto path = std::filesystem::temp_directory_path() / "flockxr_session_access_config_test.yaml";
+  // One file per process: ctest runs each test case as a process of its own, in parallel.
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("flockxr_session_access_config_test_" + std::to_string(::getpid()) + ".yaml");
   std::ofstream(path) << text;
   auto r = server::load_server_config(path.string());
   std::filesystem::remove(path);

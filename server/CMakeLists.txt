@@ -31,7 +31,7 @@ target_link_libraries(flockxr_embedded PUBLIC flockxr::actors PRIVATE flockxr::o
 find_package(Boost 1.81 REQUIRED)
 find_package(OpenSSL REQUIRED)
 add_library(flockxr_net net/ws_server.cpp net/frame_queue.cpp net/tls_context.cpp net/http_routes.cpp net/log.cpp
-  net/connection_limits.cpp net/web_security.cpp)
+  net/connection_limits.cpp net/web_security.cpp net/read_boundary.cpp)
 target_include_directories(flockxr_net PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(flockxr_net PUBLIC flockxr::actors Boost::headers OpenSSL::SSL OpenSSL::Crypto PRIVATE flockxr::options)
 

@@ -35,12 +35,14 @@ namespace beast = boost::beast;
 namespace http = beast::http;
 namespace websocket = beast::websocket;
 using tcp = asio::ip::tcp;
-/// Every socket reads through an ObservedStream, so a frame's deadline starts at its first byte.
-using PlainStream = ObservedStream;
+/// Every socket reads through an ObservedStream (under TLS: record by record), and the
+/// WebSocket through another (frame by frame), so a frame's deadline starts at its first byte.
+using PlainStream = ObservedStream<beast::tcp_stream>;
 using TlsStream = beast::ssl_stream<PlainStream>;
 
-PlainStream& observed(PlainStream& s) { return s; }
-PlainStream& observed(TlsStream& s) { return s.next_layer(); }
+/// The socket's own layer under `s`.
+PlainStream& raw_layer(PlainStream& s) { return s; }
+PlainStream& raw_layer(TlsStream& s) { return s.next_layer(); }
 
 /// After close_with: the close handshake gets this long, then the socket is closed regardless.
 constexpr auto kCloseGrace = std::chrono::seconds(1);
@@ -134,7 +136,7 @@ class WsConnection : public Connection, public std::enable_shared_from_this<WsCo
  public:
   /// `peer`: address and port for the log; `address`: the address ConnectionLimits counted.
   WsConnection(Stream&& stream, std::shared_ptr<Shared> shared, std::string peer, std::string address)
-      : ws_(std::move(stream)),
+      : ws_(std::move(stream), StreamUnits::kWebSocketFrames),
         shared_(std::move(shared)),
         peer_(std::move(peer)),
         address_(std::move(address)),
@@ -165,7 +167,7 @@ class WsConnection : public Connection, public std::enable_shared_from_this<WsCo
   void finish();
   bool take_token();
 
-  websocket::stream<Stream> ws_;
+  websocket::stream<ObservedStream<Stream>> ws_;  ///< read frame by frame (ObservedStream)
   std::shared_ptr<Shared> shared_;
   std::string peer_, address_;
   asio::steady_timer hello_timer_, frame_timer_, close_timer_;
@@ -276,7 +278,9 @@ void WsConnection<Stream>::start(http::request<http::string_body> request) {
     if (ec || self->joined_) return;
     self->close_with(protocol::ErrorCode::kUnauthorized, "no hello within " + seconds_text(hello_s) + " of the upgrade");
   });
-  observed(ws_.next_layer()).on_bytes([this] { on_bytes(); });
+  // Bytes at either layer: the socket's (TLS records trickling in) and the WebSocket's.
+  ws_.next_layer().on_bytes([this] { on_bytes(); });
+  raw_layer(ws_.next_layer().next_layer()).on_bytes([this] { on_bytes(); });
   // A ping or pong outside a message ends what looked like the start of a frame.
   ws_.control_callback([this](websocket::frame_type, beast::string_view) {
     if (!in_message_) end_of_frame();
@@ -416,7 +420,8 @@ void WsConnection<Stream>::finish() {
   hello_timer_.cancel();
   frame_timer_.cancel();
   close_timer_.cancel();
-  observed(ws_.next_layer()).on_bytes(nullptr);
+  ws_.next_layer().on_bytes(nullptr);
+  raw_layer(ws_.next_layer().next_layer()).on_bytes(nullptr);
   shared_->limits.release(address_);
   if (actor_) caf::anon_send(actor_, closed_atom::value);
   beast::error_code ignored;
@@ -553,7 +558,7 @@ struct WsServer::Impl {
       // the peer's delayed ACK, up to 40 ms.
       beast::error_code nodelay_ec;
       socket.set_option(tcp::no_delay(true), nodelay_ec);
-      PlainStream plain{beast::tcp_stream(std::move(socket))};
+      PlainStream plain{beast::tcp_stream(std::move(socket)), shared->tls ? StreamUnits::kTlsRecords : StreamUnits::kBytes};
       if (!shared->tls) {
         std::make_shared<HttpSession<PlainStream>>(std::move(plain), shared, std::move(peer), std::move(address))->start();
       } else {

@@ -98,6 +98,35 @@ TEST_CASE("frames dribbled at 1 byte/s are closed after frame_timeout_s while id
   }
 }
 
+TEST_CASE("the first bytes of a frame that arrive with the end of the frame before them start its deadline") {
+  server::NetConfig net;
+  net.hello_timeout_s = 60.0;  // only the frame deadline applies here
+  net.frame_timeout_s = 1.0;
+  test::ServerStack stack(net);
+  // One send each: a whole ping and 1 byte of a binary frame; a whole binary frame and 3 bytes
+  // of the next; then nothing. A whole ping alone leaves no frame pending.
+  const std::string ping = test::client_frame(0x9, "p");
+  const std::string binary = test::client_frame(0x2, std::string(10, 'x'));
+  std::vector<RawSocket> stalled, quiet;
+  for (int i = 0; i < 2; ++i) stalled.emplace_back(stack.port);
+  quiet.emplace_back(stack.port);
+  for (auto& s : stalled) REQUIRE(upgrade(s, stack.port) == 101);
+  REQUIRE(upgrade(quiet[0], stack.port) == 101);
+  const auto start = Clock::now();
+  REQUIRE(stalled[0].send(ping + binary.substr(0, 1)));
+  REQUIRE(stalled[1].send(binary + binary.substr(0, 3)));
+  REQUIRE(quiet[0].send(ping));
+  const auto closed_at = await_closes(stalled, start, 4s);
+  const auto [lo, hi] = std::minmax_element(closed_at.begin(), closed_at.end());
+  MESSAGE("frames begun with the end of the one before: close frames " << *lo << " .. " << *hi << " s after the send");
+  CHECK(*lo >= 1.0 - 0.05);
+  CHECK(*hi <= 1.0 + 1.5);
+  for (auto& s : stalled) CHECK(s.received().find("a frame took longer than 1 s to arrive") != std::string::npos);
+  quiet[0].await_text("never", std::max(0ms, std::chrono::duration_cast<std::chrono::milliseconds>(start + 3s - Clock::now())));
+  CHECK_FALSE(quiet[0].eof());
+  CHECK_FALSE(test::has_close_frame(quiet[0].received()));
+}
+
 TEST_CASE("the connection caps, in all and per address, refuse an upgrade with 503 and the reason") {
   server::NetConfig net;
   net.max_connections = 3;

@@ -26,5 +26,40 @@ endif()
 if(FLOCKXR_SANITIZE)
   target_compile_options(flockxr_options INTERFACE -fsanitize=${FLOCKXR_SANITIZE} -fno-sanitize-recover=all
     -fno-omit-frame-pointer)
+  # UBSan's null and vptr checks report and go on, so that tests/sanitizers/ubsan.supp can
+  # name what CAF 0.17's headers do (a non-recovering check ignores the suppressions);
+  # UBSAN_OPTIONS=halt_on_error=1 still ends the program at the first report not suppressed.
+  if(FLOCKXR_SANITIZE MATCHES "undefined")
+    target_compile_options(flockxr_options INTERFACE -fsanitize-recover=null,vptr)
+  endif()
   target_link_options(flockxr_options INTERFACE -fsanitize=${FLOCKXR_SANITIZE})
+endif()
+
+# FLOCKXR_CAF_SOURCE_DIR: CAF 0.17.6's source (scripts/sanitize.sh unpacks Debian's into
+#   build-tsan/). With FLOCKXR_SANITIZE, libcaf_core is built from it under the same sanitizer
+#   and replaces Debian's: ThreadSanitizer sees no synchronisation inside an uninstrumented
+#   library, and reports every message that one actor hands another as a data race (333
+#   reports in one run of the real scheduler's actor test with Debian's libcaf_core, none with
+#   this one). Compiled against Debian's headers (their build_config.hpp), so that it matches
+#   what every FlockXR target compiles against.
+set(FLOCKXR_CAF_SOURCE_DIR "" CACHE PATH "CAF 0.17.6 source tree: build libcaf_core under FLOCKXR_SANITIZE instead of using Debian's")
+if(FLOCKXR_CAF_SOURCE_DIR)
+  if(NOT FLOCKXR_SANITIZE)
+    message(FATAL_ERROR "FLOCKXR_CAF_SOURCE_DIR is for sanitizer builds (FLOCKXR_SANITIZE)")
+  endif()
+  find_package(Threads REQUIRED)
+  find_path(CAF_INCLUDE_DIR caf/all.hpp REQUIRED)
+  file(GLOB_RECURSE flockxr_caf_sources CONFIGURE_DEPENDS ${FLOCKXR_CAF_SOURCE_DIR}/libcaf_core/src/*.cpp)
+  if(NOT flockxr_caf_sources)
+    message(FATAL_ERROR "no libcaf_core/src/*.cpp under FLOCKXR_CAF_SOURCE_DIR=${FLOCKXR_CAF_SOURCE_DIR}")
+  endif()
+  add_library(flockxr_caf_core SHARED ${flockxr_caf_sources})
+  target_include_directories(flockxr_caf_core SYSTEM PUBLIC ${CAF_INCLUDE_DIR})
+  target_compile_features(flockxr_caf_core PRIVATE cxx_std_17)
+  # Third-party code: its warnings are not ours to fix.
+  target_compile_options(flockxr_caf_core PRIVATE -w -fsanitize=${FLOCKXR_SANITIZE} -fno-omit-frame-pointer)
+  target_link_options(flockxr_caf_core PRIVATE -fsanitize=${FLOCKXR_SANITIZE})
+  target_link_libraries(flockxr_caf_core PUBLIC Threads::Threads)
+  set_target_properties(flockxr_caf_core PROPERTIES OUTPUT_NAME caf_core_sanitized)
+  add_library(caf::core ALIAS flockxr_caf_core)  # flockxr_find_caf() keeps it
 endif()

@@ -224,6 +224,17 @@ if(FLOCKXR_FUZZ_TESTS)
   set_tests_properties("fuzz: each fuzzer runs 30 s on its corpus without a crash"
     PROPERTIES LABELS fuzz RUN_SERIAL TRUE TIMEOUT 2400)
 endif()
+# What scripts/sanitize.sh builds in build-asan/ and build-tsan/: one target per suite, so that
+# make builds all of a suite's files in parallel (several --target goals are built one by one).
+add_custom_target(flockxr_sanitize_asan)
+add_dependencies(flockxr_sanitize_asan
+  flockxr_map_tests flockxr_planner_tests flockxr_control_tests flockxr_sim_tests flockxr_session_tests
+  flockxr_protocol_tests flockxr_drone_link_tests flockxr_drone_profile_tests flockxr_client_tests flockxr_study_tests
+  flockxr_server_config_tests flockxr_net_core_tests                                            # unit
+  flockxr_session_actor_tests flockxr_core_actor_tests flockxr_embedded_session_tests           # actors
+  flockxr_net_tests flockxr_hostile_client_tests flockxr-server flockxr-client)                 # loopback
+add_custom_target(flockxr_sanitize_tsan)
+add_dependencies(flockxr_sanitize_tsan flockxr_session_actor_tests flockxr_core_actor_tests flockxr_embedded_session_tests)
 if(FLOCKXR_SANITIZER_TESTS)
   add_test(NAME "sanitize: unit, actor and loopback tests under ASan+UBSan, actor tests under TSan"
            COMMAND ${PROJECT_SOURCE_DIR}/scripts/sanitize.sh)

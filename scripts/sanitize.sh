@@ -27,10 +27,8 @@ common=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 
 # The tests of each suite (ctest -R, minus -E); what they run is built by the targets
 # flockxr_sanitize_asan and flockxr_sanitize_tsan (tests/CMakeLists.txt).
 asan_tests='^(map|planner|control|sim|session|protocol|drone link|drone profile|client|study|server|actors|net):'
-# Not run: the study end to end (flockxr-study, not a loopback test), and, until the leak it
-# shows is fixed, the test whose WsServer stops with a connection open: LeakSanitizer finds
-# that connection never freed (docs/RELIABILITY.md, "Sanitizers"; remove this with the fix).
-asan_excluded='^study: both conditions|^net:health, status page and unknown paths over HTTP, and shutdown tells clients why'
+# Not run: the study end to end (flockxr-study, not a loopback test).
+asan_excluded='^study: both conditions'
 tsan_tests='^actors:'
 
 export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:strict_init_order=1:check_initialization_order=1"

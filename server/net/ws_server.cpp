@@ -103,9 +103,18 @@ class Connection {
   virtual void abandon() = 0;
 };
 
+/// The io_context, with the shutdown of its services in reach (execution_context keeps it
+/// protected): the handlers still queued when the io thread stops hold their connections, the
+/// connections hold Shared and Shared holds the io_context, so only shutting its services down
+/// destroys those handlers and lets the connections go.
+class IoContext : public asio::io_context {
+ public:
+  using asio::io_context::shutdown;
+};
+
 /// Shared by the io thread and the connection actors.
 struct Shared {
-  asio::io_context ioc;
+  IoContext ioc;
   NetConfig config;
   caf::actor_system* system = nullptr;
   std::map<std::string, caf::actor> sessions;
@@ -654,6 +663,12 @@ void WsServer::stop(const std::string& reason) {
     open.swap(shared->connections);
   }
   for (const auto& c : open) c->abandon();
+  open.clear();
+  // The loop has stopped for good: destroy what still waits in it (every handler, and with them
+  // the connections), after the acceptor and timer that live outside it.
+  impl_->acceptor.reset();
+  impl_->accept_backoff.reset();
+  shared->ioc.shutdown();
 }
 
 std::size_t WsServer::connections() const {

@@ -96,8 +96,12 @@ int main(int argc, char** argv) {
   }
   sim::Scenario sc = std::move(*loaded.scenario);
   sc.drones.clear();
-  for (int i = 0; i < drones; ++i)  // a lattice of d_ref spacing behind the start
-    sc.drones.push_back({"drone" + std::to_string(i), Eigen::Vector3d(-1.5 * (i / 4), 1.5 * (i % 4) - 2.25, 1.0), 0.0});
+  for (int i = 0; i < drones; ++i) {  // a lattice of d_ref spacing behind the start
+    sim::DroneSpawn spawn;
+    spawn.id = "drone" + std::to_string(i);
+    spawn.position = Eigen::Vector3d(-1.5 * (i / 4), 1.5 * (i % 4) - 2.25, 1.0);
+    sc.drones.push_back(std::move(spawn));
+  }
 
   caf::actor_system_config cfg;
   cfg.set("scheduler.policy", caf::atom("sharing"));  // wakes workers at once: no polling sleeps on the hops

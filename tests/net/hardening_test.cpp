@@ -221,6 +221,8 @@ TEST_CASE("a request header that never ends is cut off after request_timeout_s")
   const double closed_s = seconds_since(start);
   MESSAGE("a dribbled request header was cut off after " << closed_s << " s");
   CHECK(s.eof());
-  CHECK(closed_s >= 1.0);
+  // The server's timer starts at its accept, a little before `start` here: 0.05 s of slack,
+  // as the other deadlines' tests allow (a close at 0.99996 s was seen).
+  CHECK(closed_s >= 1.0 - 0.05);
   CHECK(closed_s <= 2.5);
 }

@@ -3,17 +3,12 @@
 /// autopilots answered (DroneReport). The server refuses actions from other roles and for drones
 /// without an autopilot link; its errors reach the HUD's notes like any other.
 import { DroneActionKind } from '../protocol/wire';
+import { el } from './dom';
 
 /** How long a first click on Disarm waits for the confirming second one [ms]. */
 const DISARM_CONFIRM_MS = 4000;
 /** Reports kept on screen (newest first). */
 const REPORTS_SHOWN = 6;
-
-const el = <T extends HTMLElement>(id: string): T => {
-  const found = document.getElementById(id);
-  if (!found) throw new Error(`the page lacks #${id}`);
-  return found as T;
-};
 
 export class DronePanel {
   private readonly panel = el('hud-autopilot');

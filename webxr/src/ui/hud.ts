@@ -3,6 +3,7 @@
 import type { ConnectionState } from '../net/connection';
 import { Role } from '../protocol/wire';
 import type { ControlSession } from '../session/control';
+import { el } from './dom';
 
 export interface HudActions {
   take(): void;
@@ -13,12 +14,6 @@ export interface HudActions {
 }
 
 const roleName = (r: Role): string => (r === Role.Admin ? 'admin' : r === Role.Operator ? 'operator' : 'spectator');
-
-const el = <T extends HTMLElement>(id: string): T => {
-  const found = document.getElementById(id);
-  if (!found) throw new Error(`the page lacks #${id}`);
-  return found as T;
-};
 
 export class Hud {
   private readonly banner = el('banner');

@@ -1,5 +1,7 @@
 #include "sim/core/plan_following_operator.hpp"
 
+#include "sim/core/leashed_hand.hpp"
+
 #include <algorithm>
 #include <limits>
 
@@ -40,13 +42,7 @@ PlanFollowingOperator::PlanFollowingOperator(PlanFollowingOperatorConfig config,
 
 void PlanFollowingOperator::move_toward(const Eigen::Vector3d& target, double speed, double dt,
                                         const Eigen::Vector3d& p_bar) {
-  const Eigen::Vector3d to_go = target - p_;
-  const double distance = to_go.norm();
-  if (distance < 1e-9) return;
-  const double step = std::min(distance, std::max(speed, 1e-6) * dt);
-  const Eigen::Vector3d candidate = p_ + to_go * (step / distance);
-  // A hand on a leash: never farther from the team than the leash, unless coming back.
-  if ((candidate - p_bar).norm() <= config_.leash_m || (candidate - p_bar).norm() < (p_ - p_bar).norm()) p_ = candidate;
+  p_ = leashed_hand_step(p_, target, speed, dt, p_bar, config_.leash_m);
 }
 
 Eigen::Vector3d PlanFollowingOperator::point_ahead_on_route(const Eigen::Vector3d& p_bar, double ahead_m) const {

@@ -1,5 +1,7 @@
 #include "sim/core/scripted_operator.hpp"
 
+#include "sim/core/leashed_hand.hpp"
+
 #include <algorithm>
 
 namespace flockxr::sim {
@@ -7,13 +9,7 @@ namespace flockxr::sim {
 double ScriptedOperator::current_lead_m() const { return finished() ? 0.0 : script_.steps[next_].lead_m; }
 
 void ScriptedOperator::move_toward(const Eigen::Vector3d& target, double speed, double dt, const Eigen::Vector3d& p_bar) {
-  const Eigen::Vector3d to_go = target - p_;
-  const double distance = to_go.norm();
-  if (distance < 1e-9) return;
-  const double step = std::min(distance, std::max(speed, 1e-6) * dt);
-  const Eigen::Vector3d candidate = p_ + to_go * (step / distance);
-  // A hand on a leash: never farther from the team than the leash, unless coming back.
-  if ((candidate - p_bar).norm() <= script_.leash_m || (candidate - p_bar).norm() < (p_ - p_bar).norm()) p_ = candidate;
+  p_ = leashed_hand_step(p_, target, speed, dt, p_bar, script_.leash_m);
 }
 
 const Eigen::Vector3d& ScriptedOperator::update(double dt, const Eigen::Vector3d& p_bar,

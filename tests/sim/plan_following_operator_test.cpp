@@ -4,16 +4,15 @@
 
 #include <doctest/doctest.h>
 
+#include "paper_world.hpp"
+
 using namespace flockxr::sim;
 using Eigen::Vector2d;
 using Eigen::Vector3d;
 
 namespace {
 
-World paper_world() {
-  return World({Box{Vector3d(2.4, 0.7, 0), Vector3d(3.0, 1.5, 2.5)}, Box{Vector3d(2.4, -1.7, 0), Vector3d(3.0, -0.9, 2.5)}},
-               {}, true);
-}
+using test::paper_world;
 
 }  // namespace
 

@@ -3,6 +3,8 @@
 
 #include <doctest/doctest.h>
 
+#include "paper_world.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <set>
@@ -13,11 +15,7 @@ using Eigen::Vector3d;
 
 namespace {
 
-/// The paper's two columns with their 1.6 m gap around y = -0.1.
-World paper_world() {
-  return World({Box{Vector3d(2.4, 0.7, 0), Vector3d(3.0, 1.5, 2.5)}, Box{Vector3d(2.4, -1.7, 0), Vector3d(3.0, -0.9, 2.5)}},
-               {}, true);
-}
+using test::paper_world;
 
 double max_lateral(const ClearanceRoute& r) {
   double m = 0.0;

@@ -40,6 +40,14 @@ Metrics compute_metrics(const RunLog& log) {
     const double lateral = left.dot((p - start).head<2>());
     if (std::abs(lateral) > std::abs(keep)) keep = lateral;
   };
+  m.min_clearance_margin_m = std::numeric_limits<double>::infinity();
+  for (const Sample& s : log.samples) {
+    double spread = 0.0;
+    for (const auto& p : s.drones) spread = std::max(spread, (p - s.p_bar).norm());
+    for (double d : s.obstacle_distance_m)
+      m.min_clearance_margin_m = std::min(m.min_clearance_margin_m, d - (log.planner_clearance_m - spread));
+  }
+  m.takeover_delay_s = log.takeover_delay_s;
   for (const Sample& s : log.samples) {
     widest(m.bar_lateral_m, s.p_bar);
     widest(m.plan_lateral_m, s.p_r);

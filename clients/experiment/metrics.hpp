@@ -25,6 +25,12 @@ struct Metrics {
   double plan_lateral_m = 0.0;
   /// Largest admittance offset |p_c - p_r| [m]: how far the pull moved the migration point off the plan.
   double max_pull_offset_m = 0.0;
+  /// The smallest margin [m] of a drone's distance to the true surfaces over "the planner's
+  /// clearance minus the team's spread" (RunLog::planner_clearance_m minus the largest
+  /// drone-to-barycentre distance at that instant); negative: some drone came closer than that.
+  double min_clearance_margin_m = 0.0;
+  /// When the operator took control after the team settled [s] (RunLog::takeover_delay_s).
+  double takeover_delay_s = 0.0;
 };
 
 /// Row names, as in table.csv.

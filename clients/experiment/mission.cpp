@@ -39,6 +39,7 @@ RunLog run_mission(const sim::Scenario& sc, Condition condition, unsigned seed, 
   log.condition = condition;
   log.seed = seed;
   log.goal = sc.goal;
+  log.planner_clearance_m = sc.planner.robot_radius_m;
 
   planner::PlannerConfig planner_config = sc.planner;
   if (condition == Condition::kBaseline) planner_config.rho_usr = 0.0;
@@ -113,6 +114,19 @@ RunLog run_mission(const sim::Scenario& sc, Condition condition, unsigned seed, 
     bool still = settled >= kMinSettle_s;
     for (const auto& d : drones) still = still && d.v.norm() < kSettledSpeed_mps;
     if (still) break;
+  }
+  // An operator takes control at a moment that has nothing to do with the team's replan clock,
+  // and which rounds of the 2 s replan schedule see the pull decides a run (the plan that
+  // answers a suggestion is asked 0-2 s after it). The moment is drawn per seed, uniform over
+  // one replan period, as a client joining a server meets it; with a fixed moment every seed
+  // met the schedule at the same phase and the runs' spread hid that.
+  std::seed_seq timing_seed{seed, 1u};
+  std::mt19937 timing_rng(timing_seed);
+  log.takeover_delay_s = std::uniform_real_distribution<double>(0.0, sc.loop.replan_period_s)(timing_rng);
+  for (double waited = 0.0; waited + dt / 2 < log.takeover_delay_s; waited += dt) {
+    sense();
+    round.set_marker(std::nullopt);
+    control_and_fly(false);
   }
 
   const double start = sim_s;

@@ -33,12 +33,16 @@ struct RunLog {
   Condition condition = Condition::kShared;
   unsigned seed = 0;
   Eigen::Vector3d goal = Eigen::Vector3d::Zero();  ///< the scenario's final goal [m]
+  double planner_clearance_m = 0.0;  ///< the planner's robot_radius_m: what its plans keep clear [m]
   std::vector<Sample> samples;
   bool reached_goal = false;
   double time_to_goal_s = 0.0;  ///< or the run's duration when not reached
   std::size_t plans = 0;
   std::size_t failed_plans = 0;
   double plan_ms_total = 0.0;
+  /// How long after the team settled the operator took control [s], drawn from the seed in
+  /// [0, replan_period_s): where in the replan schedule the run starts.
+  double takeover_delay_s = 0.0;
 };
 
 /// What a study varies in a run besides the scenario.
@@ -55,8 +59,9 @@ struct MissionOptions {
 /// (team::ControlRound, as the team actor drives it) turns the scripted operator's marker and
 /// the plans into commands, its plan requests and map queries answered at once; the drones'
 /// dynamics follow the commands. As in a session, the team first settles with nobody holding
-/// control (every drone below 0.05 m/s, 1-10 s); the run's clock and samples start when the
-/// operator takes control, where a client's measurement through the server starts. The
+/// control (every drone below 0.05 m/s, 1-10 s), and the operator takes control a seeded
+/// moment later (RunLog::takeover_delay_s, within one replan period); the run's clock and
+/// samples start then, where a client's measurement through the server starts. The
 /// planner's search is bounded by max_expansions only (PlannerConfig::wall_clock_budget off),
 /// so a run is deterministic for a scenario, condition and seed, under any load.
 RunLog run_mission(const sim::Scenario& scenario, Condition condition, unsigned seed, const MissionOptions& options = {});

@@ -71,13 +71,14 @@ std::string write_tables(const std::string& dir, const std::vector<Metrics>& bas
   std::ofstream runs(dir + "/runs.csv");
   runs << "condition,seed";
   for (const char* name : kMetricNames) runs << "," << name;
-  runs << ",bar_lateral_m,plan_lateral_m,max_pull_offset_m\n";
+  runs << ",bar_lateral_m,plan_lateral_m,max_pull_offset_m,min_clearance_margin_m,takeover_delay_s\n";
   for (std::size_t r = 0; r < baseline.size() + shared.size(); ++r) {
     const bool is_base = r < baseline.size();
     const Metrics& m = is_base ? baseline[r] : shared[r - baseline.size()];
     runs << (is_base ? "baseline" : "shared") << "," << (is_base ? r : r - baseline.size()) + 1;
     for (double v : values(m)) runs << "," << fmt(v, 4);
-    runs << "," << fmt(m.bar_lateral_m, 4) << "," << fmt(m.plan_lateral_m, 4) << "," << fmt(m.max_pull_offset_m, 4) << "\n";
+    runs << "," << fmt(m.bar_lateral_m, 4) << "," << fmt(m.plan_lateral_m, 4) << "," << fmt(m.max_pull_offset_m, 4) << ","
+         << fmt(m.min_clearance_margin_m, 4) << "," << fmt(m.takeover_delay_s, 3) << "\n";
   }
   if (!runs) return "cannot write " + dir + "/runs.csv";
 

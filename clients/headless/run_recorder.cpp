@@ -7,6 +7,7 @@ namespace flockxr::client {
 RunRecorder::RunRecorder(const sim::Scenario& scenario) : scenario_(scenario) {
   log_.condition = scenario.planner.rho_usr > 0.0 ? experiment::Condition::kShared : experiment::Condition::kBaseline;
   log_.goal = scenario.goal;
+  log_.planner_clearance_m = scenario.planner.robot_radius_m;
 }
 
 void RunRecorder::add(double time_s, const std::vector<Eigen::Vector3d>& drones, const Eigen::Vector3d& p_bar,

@@ -79,7 +79,8 @@ Interval paired_difference(const std::vector<Pair>& pairs, std::size_t metric, u
 std::string runs_csv_header() {
   std::string h = "group,scene,class,condition,seed";
   for (const char* name : kMetricNames) h += std::string(",") + name;
-  return h + ",collided,suggested_at_s,plans,failed_plans,bar_lateral_m,peak_user_force_n,strained_s,route_gap_m";
+  return h + ",collided,suggested_at_s,plans,failed_plans,bar_lateral_m,peak_user_force_n,strained_s,route_gap_m,"
+             "min_clearance_margin_m,takeover_delay_s";
 }
 
 std::string runs_csv_line(const RunResult& r, double route_gap) {
@@ -89,7 +90,7 @@ std::string runs_csv_line(const RunResult& r, double route_gap) {
   for (double v : experiment::values(r.metrics)) line << "," << fmt(v, 4);
   line << "," << (r.collided ? 1 : 0) << "," << fmt(r.suggested_at_s, 2) << "," << r.plans << "," << r.failed_plans << ","
        << fmt(r.metrics.bar_lateral_m, 3) << "," << fmt(r.peak_user_force_n, 2) << "," << fmt(r.strained_s, 2) << ","
-       << fmt(route_gap, 3);
+       << fmt(route_gap, 3) << "," << fmt(r.metrics.min_clearance_margin_m, 3) << "," << fmt(r.metrics.takeover_delay_s, 3);
   return line.str();
 }
 
@@ -121,6 +122,8 @@ std::pair<double, double> mean_sd(const std::vector<const RunResult*>& runs, std
 struct ConditionSummary {
   std::size_t runs = 0, reached = 0, collided = 0;
   double worst_clearance_m = std::numeric_limits<double>::infinity();
+  /// The smallest Metrics::min_clearance_margin_m of any run [m].
+  double worst_margin_m = std::numeric_limits<double>::infinity();
 };
 
 ConditionSummary summarize(const std::vector<const RunResult*>& runs) {
@@ -130,6 +133,7 @@ ConditionSummary summarize(const std::vector<const RunResult*>& runs) {
     s.reached += r->metrics.reached_goal > 0.5;
     s.collided += r->collided;
     s.worst_clearance_m = std::min(s.worst_clearance_m, r->metrics.min_obstacle_distance_m);
+    s.worst_margin_m = std::min(s.worst_margin_m, r->metrics.min_clearance_margin_m);
   }
   return s;
 }
@@ -273,7 +277,9 @@ std::string write_family_report(const std::string& dir, const std::vector<sim::S
      << "| reached the goal | " << base.reached << "/" << base.runs << " | " << shared.reached << "/" << shared.runs << " |\n"
      << "| runs with a collision | " << base.collided << " | " << shared.collided << " |\n"
      << "| smallest distance to obstacles in any run [m] | " << fmt(base.worst_clearance_m) << " | "
-     << fmt(shared.worst_clearance_m) << " |\n";
+     << fmt(shared.worst_clearance_m) << " |\n"
+     << "| smallest margin over the planner's clearance minus the team's spread in any run [m] | "
+     << fmt(base.worst_margin_m) << " | " << fmt(shared.worst_margin_m) << " |\n";
   for (std::size_t m = 0; m < 6; ++m) {
     const auto b = mean_sd(by_condition[0], m), s = mean_sd(by_condition[1], m);
     md << "| " << kLabels[m] << (m <= 2 ? " (runs that reached)" : "") << " | " << fmt(b.first) << " ± " << fmt(b.second)

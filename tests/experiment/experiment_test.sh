@@ -20,7 +20,12 @@ for f in trajectories.svg obstacle_distance.svg inter_agent_distance.svg table.m
 done
 grep -q "<svg" "$out/trajectories.svg"
 # The route figures and the per-sample traces.
-head -1 "$out/runs.csv" | grep -q ",bar_lateral_m,plan_lateral_m,max_pull_offset_m$"
+head -1 "$out/runs.csv" | grep -q ",bar_lateral_m,plan_lateral_m,max_pull_offset_m,min_clearance_margin_m,takeover_delay_s$"
+# The operator takes control at a seeded moment within one replan period (2 s in paper.yaml),
+# the same in both conditions.
+delays="$(tail -n +2 "$out/runs.csv" | awk -F, '{print $NF}' | sort -u)"
+[ "$(echo "$delays" | wc -l)" = 1 ] || { echo "the conditions took control at different moments: $delays"; exit 1; }
+awk -v d="$delays" 'BEGIN { exit !(d >= 0 && d < 2) }' || { echo "takeover delay $delays outside [0, 2) s"; exit 1; }
 for c in baseline shared; do
   [ "$(head -1 "$out/trace_${c}_1.csv" | cut -d, -f1-3)" = "t_s,bar_x,bar_y" ] || { echo "bad trace_${c}_1.csv"; exit 1; }
 done

@@ -22,13 +22,16 @@ struct DroneActorState {
   std::mt19937 rng;
   double clock_s = 0.0;
   double next_cloud_s = 0.0;
+  caf::actor_clock::time_point next_tick{};  ///< when the next fixed step is due (the actor's clock)
 };
 
 }  // namespace
 
 caf::behavior sim_drone_actor(caf::event_based_actor* self, SimDroneConfig config, caf::actor team, caf::actor map) {
   auto state = std::make_shared<DroneActorState>(std::move(config));
-  const auto period = std::chrono::microseconds(static_cast<long>(1e6 / state->config.rate_hz));
+  const auto period = std::chrono::duration_cast<caf::actor_clock::duration_type>(
+      std::chrono::duration<double>(1.0 / state->config.rate_hz));
+  state->next_tick = self->clock().now();
   self->send(self, tick_atom::value);
   return {
       [=](command_atom, const sim::DroneCommand& command) { state->command = command; },
@@ -49,7 +52,15 @@ caf::behavior sim_drone_actor(caf::event_based_actor* self, SimDroneConfig confi
                      T);
           s.next_cloud_s += 1.0 / s.config.sensor.rate_hz;
         }
-        self->delayed_send(self, period, tick_atom::value);
+        // Steps are due on a fixed grid of the actor's clock, so the simulated drone keeps real
+        // time as a real one does: a timer that fires late (it always does, by the time a tick
+        // takes and the scheduler's latency) shortens the next wait instead of slowing the
+        // physics (a delay after each tick ran the dynamics 2 % slow on an idle machine while
+        // the team's rounds measure real time). More than two steps behind, the grid restarts.
+        s.next_tick += period;
+        const auto now = self->clock().now();
+        if (now - s.next_tick > 2 * period) s.next_tick = now;
+        self->delayed_send(self, std::max(caf::actor_clock::duration_type::zero(), s.next_tick - now), tick_atom::value);
       },
   };
 }

@@ -22,7 +22,9 @@ struct SimDroneConfig {
   unsigned seed = 1;
 };
 
-/// One simulated drone: integrates its dynamics toward the last command at `rate_hz`,
+/// One simulated drone: integrates its dynamics toward the last command in fixed steps of
+/// 1 / `rate_hz`, due on a fixed grid of the actor's clock (it keeps real time; it catches up
+/// when a timer fires late and restarts the grid when more than two steps behind),
 /// sends (odom, index, state) to the team at that rate and its depth cloud to the map at the
 /// sensor's rate. A drone without commands hovers where it is.
 caf::behavior sim_drone_actor(caf::event_based_actor* self, SimDroneConfig config, caf::actor team, caf::actor map);

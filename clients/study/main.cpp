@@ -35,12 +35,13 @@ std::string command_line(int argc, char** argv) {
   return s;
 }
 
-/// Fails (exit 3) when a condition reached the goal in fewer than `min_success` of its runs
-/// or any run collided; prints why.
+/// Fails (exit 3) when a condition reached the goal in fewer than `min_success` of its runs,
+/// any run collided, or a shared-control run came closer to an obstacle than the planner's
+/// clearance minus the team's spread (Metrics::min_clearance_margin_m below zero); prints why.
 int check(const std::vector<study::RunResult>& runs, double min_success) {
   int status = 0;
   for (const auto c : {experiment::Condition::kBaseline, experiment::Condition::kShared}) {
-    std::size_t n = 0, reached = 0, collided = 0;
+    std::size_t n = 0, reached = 0, collided = 0, inside = 0;
     for (const auto& r : runs) {
       if (r.condition != c) continue;
       ++n;
@@ -53,13 +54,20 @@ int check(const std::vector<study::RunResult>& runs, double min_success) {
       if (r.collided)
         std::printf("  %s scene %zu (%s) seed %u collided: a drone %.3f m from an obstacle\n", experiment::to_string(c),
                     r.scene, sim::to_string(r.kind), r.seed, r.metrics.min_obstacle_distance_m);
+      if (r.metrics.min_clearance_margin_m < 0.0) {
+        ++inside;
+        std::printf("  %s scene %zu (%s) seed %u: a drone %.3f m inside the planner's clearance minus the team's spread\n",
+                    experiment::to_string(c), r.scene, sim::to_string(r.kind), r.seed, -r.metrics.min_clearance_margin_m);
+      }
     }
     const double rate = n ? static_cast<double>(reached) / static_cast<double>(n) : 0.0;
-    std::printf("%-8s reached the goal in %zu/%zu runs (%.0f %%), %zu with a collision\n", experiment::to_string(c),
-                reached, n, 100.0 * rate, collided);
-    if (rate + 1e-9 < min_success || collided > 0) status = 3;
+    std::printf("%-8s reached the goal in %zu/%zu runs (%.0f %%), %zu with a collision, %zu inside the clearance margin\n",
+                experiment::to_string(c), reached, n, 100.0 * rate, collided, inside);
+    if (rate + 1e-9 < min_success || collided > 0 || (c == experiment::Condition::kShared && inside > 0)) status = 3;
   }
-  if (status) std::printf("FAILED: below %.0f %% success or a collision\n", 100.0 * min_success);
+  if (status)
+    std::printf("FAILED: below %.0f %% success, a collision, or shared control inside the clearance margin\n",
+                100.0 * min_success);
   return status;
 }
 
@@ -142,7 +150,8 @@ int main(int argc, char** argv) {
   app.add_flag("--trace", trace, "Also write DIR/traces/<group>_<scene>_<condition>_<seed>.csv with every sample");
   app.add_flag("--sensitivity", sensitivity, "Also fly the sensitivity table on the scenario's own scene");
   app.add_option("--min-success", min_success,
-                 "Exit 3 when a condition of the family reaches the goal in fewer than this share of runs, or any run collides")
+                 "Exit 3 when a condition of the family reaches the goal in fewer than this share of runs, any run collides, "
+                 "or a shared-control run comes closer than the planner's clearance minus the team's spread")
       ->check(CLI::Range(0.0, 1.0));
   app.add_option("--paired-runs", paired_runs,
                  "Instead: print the paired differences with intervals of flockxr-experiment's runs.csv");

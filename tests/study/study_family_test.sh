@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The method on a small family: 8 scenes (two of each class), one seed, both conditions.
 # Asserts what the method must meet: each condition reaches the goal in at least 95 % of the
-# runs and no drone comes closer than 0.15 m to an obstacle (flockxr-study exits 3 otherwise),
-# and that the report is written.
+# runs, no drone comes closer than 0.15 m to an obstacle, and in shared control none comes closer
+# than the planner's clearance minus the team's spread (flockxr-study exits 3 otherwise), and
+# that the report is written.
 set -euo pipefail
 exe="$1"
 out="$(mktemp -d)"
@@ -11,6 +12,7 @@ status=0
 "$exe" --family 8 --seeds 1 --jobs 2 --min-success 0.95 --out "$out" > "$out/log.txt" 2> "$out/progress.txt" || status=$?
 cat "$out/log.txt"
 [ "$status" -eq 0 ] || { echo "study: the family failed the bar (exit $status)"; exit 1; }
+grep -q "^shared .* 0 with a collision, 0 inside the clearance margin$" "$out/log.txt"
 for f in table.md table.csv runs.csv scenes.svg paired_min_obstacle_distance_m.svg; do
   [ -s "$out/$f" ] || { echo "missing $f"; exit 1; }
 done

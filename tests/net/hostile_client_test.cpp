@@ -2,7 +2,7 @@
 // issue 11 that an unauthenticated client can send, and what the server answers.
 #include "protocol/codec.hpp"
 #include "server_stack.hpp"
-#include "ws_client.hpp"
+#include "ws_test_client.hpp"
 
 #include "flockxr_generated.h"
 
@@ -20,31 +20,8 @@ namespace {
 
 using Stack = test::ServerStack;
 
-/// The next frame of `type` within `timeout` (kept in `keep`), or null.
-const fb::Envelope* await(client::WsClient& c, fb::Message type, std::vector<std::uint8_t>& keep,
-                          std::chrono::milliseconds timeout = 3000ms) {
-  const auto end = std::chrono::steady_clock::now() + timeout;
-  while (std::chrono::steady_clock::now() < end) {
-    auto f = c.receive(100ms);
-    if (!f) {
-      if (c.closed()) return nullptr;
-      continue;
-    }
-    keep = std::move(*f);
-    const auto* e = fb::GetEnvelope(keep.data());
-    if (e->message_type() == type) return e;
-  }
-  return nullptr;
-}
-
-protocol::Hello hello(session::Role role, const std::string& token) {
-  protocol::Hello h;
-  h.session = "paper";
-  h.role = role;
-  h.token = token;
-  h.name = "test";
-  return h;
-}
+using test::await;
+using test::hello;
 
 std::vector<std::uint8_t> from_hex(const std::string& hex) {
   std::vector<std::uint8_t> out;

@@ -2,7 +2,7 @@
 // session behind the WebSocket server, driven by the blocking protocol client.
 #include "protocol/codec.hpp"
 #include "server_stack.hpp"
-#include "ws_client.hpp"
+#include "ws_test_client.hpp"
 
 #include "flockxr_generated.h"
 
@@ -20,31 +20,8 @@ namespace {
 
 using Stack = test::ServerStack;
 
-/// Reads frames until one of `type` arrives (or `timeout` passes).
-const fb::Envelope* await(client::WsClient& c, fb::Message type, std::vector<std::uint8_t>& keep,
-                          std::chrono::milliseconds timeout = 3000ms) {
-  const auto end = std::chrono::steady_clock::now() + timeout;
-  while (std::chrono::steady_clock::now() < end) {
-    auto f = c.receive(100ms);
-    if (!f) {
-      if (c.closed()) return nullptr;
-      continue;
-    }
-    keep = std::move(*f);
-    const auto* e = fb::GetEnvelope(keep.data());
-    if (e->message_type() == type) return e;
-  }
-  return nullptr;
-}
-
-protocol::Hello hello(session::Role role, const std::string& token) {
-  protocol::Hello h;
-  h.session = "paper";
-  h.role = role;
-  h.token = token;
-  h.name = "test";
-  return h;
-}
+using test::await;
+using test::hello;
 
 }  // namespace
 

@@ -53,7 +53,7 @@ awk -F, -v metrics="$metrics" '
         ns = n[SRV, c]; no = n[OFF, c]
         ms = s[SRV, c, j] / ns; ss = stats(s[SRV, c, j], q[SRV, c, j], ns)
         mo = s[OFF, c, j] / no; so = stats(s[OFF, c, j], q[OFF, c, j], no)
-        printf " %.2f (sd %.2f, %+.1f offline sd) | %.2f ± %.2f |", ms, ss, so > 0 ? (ms - mo) / so : 0, mo, so
+        printf " %.2f (sd %.2f, %+.1f offline sd) | %.2f ± %.2f |", ms, ss, (so > 0 ? (ms - mo) / so : 0), mo, so
       }
       printf "\n"
     }

@@ -22,6 +22,7 @@
 #include <chrono>
 #include <mutex>
 #include <set>
+#include <span>
 #include <sstream>
 #include <thread>
 
@@ -154,7 +155,9 @@ class WsConnection : public Connection, public std::enable_shared_from_this<WsCo
         close_timer_(shared_->ioc),
         queue_(shared_->config.max_queue_bytes) {}
 
-  void start(http::request<http::string_body> request);
+  /// Accepts the upgrade `request`; `early`: bytes the client sent after it, before the 101,
+  /// which the HTTP read already took (they are read first, as the start of the first frame).
+  void start(http::request<http::string_body> request, std::span<const std::uint8_t> early);
   void send(const protocol::Frame& frame) override;
   void close_with(protocol::ErrorCode code, const std::string& reason) override;
   void joined() override;
@@ -275,7 +278,8 @@ caf::behavior connection_actor(caf::event_based_actor* self, std::weak_ptr<Conne
 }
 
 template <class Stream>
-void WsConnection<Stream>::start(http::request<http::string_body> request) {
+void WsConnection<Stream>::start(http::request<http::string_body> request, std::span<const std::uint8_t> early) {
+  ws_.next_layer().unread(early);
   ws_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
   // Frames a little over the limit get a clean refusal; far larger ones end the connection.
   ws_.read_message_max(4 * shared_->config.max_frame_bytes);
@@ -486,7 +490,10 @@ class HttpSession : public std::enable_shared_from_this<HttpSession<Stream>> {
         std::lock_guard<std::mutex> lock(shared_->mutex);
         shared_->connections.insert(conn);
       }
-      conn->start(std::move(req));
+      // A client may send its first frames right behind the request (RFC 6455 asks it to wait
+      // for the 101, but nothing it sent is dropped): the HTTP read holds them in buffer_.
+      const auto early = buffer_.cdata();
+      conn->start(std::move(req), std::span(static_cast<const std::uint8_t*>(early.data()), early.size()));
       return;
     }
     if (req.method() != http::verb::get) return respond(http::status::method_not_allowed, "text/plain", "GET only\n", req.version());

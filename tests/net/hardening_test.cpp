@@ -1,8 +1,12 @@
 // The transport's defences over real sockets on 127.0.0.1, with requests and frames built by
 // hand: the hello and frame deadlines, the connection caps, the Origin check, the security
 // headers, oversized requests. The deadlines run at their defaults (5 s), so these take time.
+#include "protocol/codec.hpp"
 #include "raw_http.hpp"
 #include "server_stack.hpp"
+#include "ws_test_client.hpp"
+
+#include "flockxr_generated.h"
 
 #include <doctest/doctest.h>
 
@@ -60,6 +64,31 @@ TEST_CASE("upgraded sockets that never send a hello are closed with the reason a
     s.await_text("never", 2000ms);  // the socket ends at the latest after the close grace
     CHECK(s.eof());
   }
+}
+
+TEST_CASE("frames sent in the same write as the upgrade request, before the 101, are all answered") {
+  test::ServerStack stack;
+  RawSocket s(stack.port);
+  REQUIRE(s.connected());
+  const auto bytes = [](const protocol::Frame& f) { return std::string(f->begin(), f->end()); };
+  const auto hello = protocol::encode_client(test::hello(session::Role::kSpectator, ""));
+  const auto ping = protocol::encode_client(protocol::Ping{42, 0.0});
+  REQUIRE(s.send(test::upgrade_request(stack.port) + test::client_frame(0x2, bytes(hello)) +
+                 test::client_frame(0x2, bytes(ping))));
+  bool welcome = false, pong = false;
+  for (const auto end = Clock::now() + 3s; Clock::now() < end && !(welcome && pong);) {
+    s.poll(20ms);
+    for (const auto& f : test::server_frames(s.received())) {
+      flatbuffers::Verifier verifier(reinterpret_cast<const std::uint8_t*>(f.payload.data()), f.payload.size());
+      if (f.opcode != 0x2 || !wire::VerifyEnvelopeBuffer(verifier)) continue;
+      const auto* e = wire::GetEnvelope(f.payload.data());
+      welcome = welcome || e->message_type() == wire::Message::Welcome;
+      pong = pong || (e->message_type() == wire::Message::Pong && e->message_as_Pong()->nonce() == 42);
+    }
+  }
+  CHECK(test::status_of(s.received()) == 101);
+  CHECK(welcome);
+  CHECK(pong);
 }
 
 TEST_CASE("frames dribbled at 1 byte/s are closed after frame_timeout_s while idle and pinging sockets stay") {

@@ -91,25 +91,36 @@ std::string client_frame(std::uint8_t opcode, const std::string& payload) {
   return out;
 }
 
-bool has_close_frame(const std::string& received) {
+std::vector<ServerFrame> server_frames(const std::string& received) {
+  std::vector<ServerFrame> frames;
   const auto body = received.find("\r\n\r\n");
-  if (body == std::string::npos) return false;
+  if (body == std::string::npos) return frames;
   // Walk the server's (unmasked) frames after the handshake.
   std::size_t at = body + 4;
   while (at + 2 <= received.size()) {
-    const auto opcode = static_cast<std::uint8_t>(received[at]) & 0x0f;
+    const auto opcode = static_cast<std::uint8_t>(static_cast<std::uint8_t>(received[at]) & 0x0f);
     std::size_t length = static_cast<std::uint8_t>(received[at + 1]) & 0x7f;
     std::size_t header = 2;
     if (length == 126) {
-      if (at + 4 > received.size()) return false;
+      if (at + 4 > received.size()) break;
       length = (static_cast<std::uint8_t>(received[at + 2]) << 8) | static_cast<std::uint8_t>(received[at + 3]);
       header = 4;
     } else if (length == 127) {
-      return false;  // the server sends no frames this large in these tests
+      if (at + 10 > received.size()) break;
+      length = 0;
+      for (std::size_t i = 0; i < 8; ++i) length = (length << 8) | static_cast<std::uint8_t>(received[at + 2 + i]);
+      header = 10;
     }
-    if (opcode == 0x8) return true;
+    if (at + header + length > received.size()) break;
+    frames.push_back({opcode, received.substr(at + header, length)});
     at += header + length;
   }
+  return frames;
+}
+
+bool has_close_frame(const std::string& received) {
+  for (const auto& f : server_frames(received))
+    if (f.opcode == 0x8) return true;
   return false;
 }
 

@@ -42,6 +42,13 @@ std::string upgrade_request(unsigned short port, const std::string& extra = "");
 std::optional<int> status_of(const std::string& response);
 /// A client WebSocket frame (masked) with `opcode` and `payload`.
 std::string client_frame(std::uint8_t opcode, const std::string& payload);
+/// One complete WebSocket frame from the server.
+struct ServerFrame {
+  std::uint8_t opcode = 0;
+  std::string payload;
+};
+/// The complete server frames in `received` after the HTTP response, in order.
+std::vector<ServerFrame> server_frames(const std::string& received);
 /// Whether `received` (after the HTTP response) holds a WebSocket close frame from the server.
 bool has_close_frame(const std::string& received);
 

@@ -16,6 +16,7 @@ flockxr::sim::Scenario scenario() {
   flockxr::sim::Scenario sc;
   sc.goal = Vector3d(4, 0, 1);
   sc.loop.goal_tolerance_m = 0.5;
+  sc.planner.robot_radius_m = 0.8;
   sc.world = flockxr::sim::World({flockxr::sim::Box{Vector3d(2, 1.5, 0), Vector3d(3, 2.5, 3)}}, {}, true);
   return sc;
 }
@@ -42,6 +43,9 @@ TEST_CASE("a run seen over the wire gives the experiment's metrics and stops at 
   CHECK(m.min_inter_agent_distance_m == doctest::Approx(1.0));
   CHECK(m.min_obstacle_distance_m == doctest::Approx(1.0));  // the drone at y 0.5 passes 1 m below the box
   CHECK(m.mean_user_force_n == doctest::Approx(2.0));
+  // The planner keeps 0.8 m clear of the barycentre, the drones are 0.5 m from it: a drone may
+  // come to 0.3 m; the closest is 1.0 m from the box, 0.7 m more than that.
+  CHECK(m.min_clearance_margin_m == doctest::Approx(0.7));
 
   const std::string path = "run_recorder_test_metrics.csv";
   REQUIRE(run.write_csv(path).empty());

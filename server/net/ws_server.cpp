@@ -189,6 +189,7 @@ class WsConnection : public Connection, public std::enable_shared_from_this<WsCo
   std::uint64_t frame_generation_ = 0;  ///< tells a stale frame deadline from the current one
   beast::flat_buffer buffer_;
   FrameQueue queue_;
+  bool accepted_ = false;  ///< the 101 is written: before it, writes wait (one write at a time)
   bool writing_ = false;
   bool closing_ = false;
   bool finished_ = false;
@@ -300,7 +301,10 @@ void WsConnection<Stream>::start(http::request<http::string_body> request, std::
   });
   ws_.async_accept(request, [self = this->shared_from_this()](beast::error_code ec) {
     if (ec) return self->fail(ec, "ws accept");
-    self->read();
+    // Frames queued while the 101 was being written (a close, the server stopping) go now.
+    self->accepted_ = true;
+    if (!self->writing_) self->write_next();
+    if (!self->closing_) self->read();
   });
 }
 
@@ -383,7 +387,7 @@ void WsConnection<Stream>::send(const protocol::Frame& frame) {
   if (closing_ || finished_) return;
   if (!queue_.push(class_of(protocol::server_message_of(frame)), static_cast<int>(protocol::server_message_of(frame)), frame))
     return close_with(protocol::ErrorCode::kSlowClient, "the client does not keep up with its frames");
-  if (!writing_) write_next();
+  if (!writing_ && accepted_) write_next();
 }
 
 template <class Stream>
@@ -417,7 +421,7 @@ void WsConnection<Stream>::close_with(protocol::ErrorCode code, const std::strin
   close_timer_.async_wait([self = this->shared_from_this()](beast::error_code ec) {
     if (!ec) self->finish();
   });
-  if (!writing_) write_next();
+  if (!writing_ && accepted_) write_next();
 }
 
 template <class Stream>

@@ -22,8 +22,14 @@ Metrics compute_metrics(const RunLog& log) {
   m.time_to_goal_s = log.time_to_goal_s;
   m.mean_velocity_mps = m.time_to_goal_s > 0 ? m.distance_traveled_m / m.time_to_goal_s : 0.0;
   double min_obstacle = std::numeric_limits<double>::infinity(), min_pair = min_obstacle, force = 0.0;
+  m.min_clearance_margin_m = std::numeric_limits<double>::infinity();
   for (const Sample& s : log.samples) {
-    for (double d : s.obstacle_distance_m) min_obstacle = std::min(min_obstacle, d);
+    double spread = 0.0;  // the team's: its farthest drone from the barycentre
+    for (const auto& p : s.drones) spread = std::max(spread, (p - s.p_bar).norm());
+    for (double d : s.obstacle_distance_m) {
+      min_obstacle = std::min(min_obstacle, d);
+      m.min_clearance_margin_m = std::min(m.min_clearance_margin_m, d - (log.planner_clearance_m - spread));
+    }
     for (double d : s.pair_distance_m) min_pair = std::min(min_pair, d);
     force += s.user_force_n;
   }
@@ -40,13 +46,6 @@ Metrics compute_metrics(const RunLog& log) {
     const double lateral = left.dot((p - start).head<2>());
     if (std::abs(lateral) > std::abs(keep)) keep = lateral;
   };
-  m.min_clearance_margin_m = std::numeric_limits<double>::infinity();
-  for (const Sample& s : log.samples) {
-    double spread = 0.0;
-    for (const auto& p : s.drones) spread = std::max(spread, (p - s.p_bar).norm());
-    for (double d : s.obstacle_distance_m)
-      m.min_clearance_margin_m = std::min(m.min_clearance_margin_m, d - (log.planner_clearance_m - spread));
-  }
   m.takeover_delay_s = log.takeover_delay_s;
   for (const Sample& s : log.samples) {
     widest(m.bar_lateral_m, s.p_bar);

@@ -107,10 +107,13 @@ RunLog run_mission(const sim::Scenario& sc, Condition condition, unsigned seed, 
   // from its start, an operator joins later. With nobody holding control the formation settles
   // from its start positions (the team law's spacing, not the scenario's) and the cameras look
   // around; the run, its clock and its metrics begin when the operator takes control.
-  for (double settled = 0.0; settled < kMaxSettle_s; settled += dt) {
+  auto fly_unguided = [&] {
     sense();
     round.set_marker(std::nullopt);
     control_and_fly(false);
+  };
+  for (double settled = 0.0; settled < kMaxSettle_s; settled += dt) {
+    fly_unguided();
     bool still = settled >= kMinSettle_s;
     for (const auto& d : drones) still = still && d.v.norm() < kSettledSpeed_mps;
     if (still) break;
@@ -123,11 +126,7 @@ RunLog run_mission(const sim::Scenario& sc, Condition condition, unsigned seed, 
   std::seed_seq timing_seed{seed, 1u};
   std::mt19937 timing_rng(timing_seed);
   log.takeover_delay_s = std::uniform_real_distribution<double>(0.0, sc.loop.replan_period_s)(timing_rng);
-  for (double waited = 0.0; waited + dt / 2 < log.takeover_delay_s; waited += dt) {
-    sense();
-    round.set_marker(std::nullopt);
-    control_and_fly(false);
-  }
+  for (double waited = 0.0; waited + dt / 2 < log.takeover_delay_s; waited += dt) fly_unguided();
 
   const double start = sim_s;
   const auto steps = static_cast<std::size_t>(std::ceil(sc.loop.max_duration_s / dt));

@@ -22,6 +22,8 @@ add_dependencies(flockxr_wire_generated flockxr_wire_headers)
 target_include_directories(flockxr_wire_generated INTERFACE ${FLOCKXR_WIRE_GEN})
 target_link_libraries(flockxr_wire_generated INTERFACE flatbuffers::flatbuffers)
 
+add_subdirectory(mcap)
+
 # The composition of one session's actors with in-process simulated drones.
 add_library(flockxr_embedded embedded/embedded_session.cpp)
 target_include_directories(flockxr_embedded PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -3,7 +3,8 @@ add_executable(flockxr-bench
   scenes.cpp
   map_bench.cpp
   planner_bench.cpp
-  team_bench.cpp)
-target_link_libraries(flockxr-bench PRIVATE flockxr::map flockxr::planner flockxr::sim flockxr::team octomap
+  team_bench.cpp
+  mcap_bench.cpp)
+target_link_libraries(flockxr-bench PRIVATE flockxr::map flockxr::planner flockxr::sim flockxr::team flockxr::mcap octomap
   benchmark::benchmark benchmark::benchmark_main flockxr::options)
 add_subdirectory(load)

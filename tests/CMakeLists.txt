@@ -244,3 +244,4 @@ if(FLOCKXR_SANITIZER_TESTS)
   set_tests_properties("sanitize: unit, actor and loopback tests under ASan+UBSan, actor tests under TSan"
     PROPERTIES LABELS sanitize RUN_SERIAL TRUE TIMEOUT 3600)
 endif()
+add_subdirectory(mcap)

@@ -1,3 +1,8 @@
+# The one error type (Result<T>, Error): header only, for every core, actor and program.
+add_library(flockxr_result INTERFACE)
+add_library(flockxr::result ALIAS flockxr_result)
+target_include_directories(flockxr_result INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+
 add_subdirectory(map)
 add_subdirectory(planner)
 add_subdirectory(admittance)
@@ -18,4 +23,4 @@ add_library(flockxr_actors
 add_library(flockxr::actors ALIAS flockxr_actors)
 target_include_directories(flockxr_actors PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(flockxr_actors PUBLIC flockxr::session flockxr::protocol flockxr::team flockxr::map
-  flockxr::planner flockxr::sim flockxr::scenario caf::core PRIVATE flockxr::options)
+  flockxr::planner flockxr::sim flockxr::scenario flockxr::drone caf::core PRIVATE flockxr::options)

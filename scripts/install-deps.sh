@@ -24,6 +24,7 @@ packages=(
   libcaf-dev libboost1.81-dev libssl-dev
   cyclonedds-dev cyclonedds-tools
   doctest-dev libbenchmark-dev
+  libzstd-dev liblz4-dev zlib1g-dev
 )
 [ "$no_browser" = "1" ] || packages+=(chromium)
 # npm (and with it a Node) from Debian only when the machine has none; its Node may be too old

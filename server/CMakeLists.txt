@@ -10,11 +10,12 @@ add_custom_command(
   COMMENT "flatc: schema/flockxr.fbs")
 add_custom_target(flockxr_wire_headers DEPENDS ${FLOCKXR_WIRE_GEN}/flockxr_generated.h)
 
-add_library(flockxr_protocol protocol/codec.cpp ${FLOCKXR_WIRE_GEN}/flockxr_generated.h)
+add_library(flockxr_protocol protocol/codec.cpp protocol/server_frames.cpp ${FLOCKXR_WIRE_GEN}/flockxr_generated.h)
 add_library(flockxr::protocol ALIAS flockxr_protocol)
 add_dependencies(flockxr_protocol flockxr_wire_headers)
 target_include_directories(flockxr_protocol PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${FLOCKXR_WIRE_GEN})
-target_link_libraries(flockxr_protocol PUBLIC flockxr::map flockxr::session PRIVATE flatbuffers::flatbuffers flockxr::options)
+target_link_libraries(flockxr_protocol PUBLIC flockxr::map flockxr::session flockxr::result PRIVATE flatbuffers::flatbuffers
+  flockxr::options)
 
 # For tests that read encoded frames back.
 add_library(flockxr_wire_generated INTERFACE)
@@ -27,7 +28,7 @@ add_subdirectory(mcap)
 # The composition of one session's actors with in-process simulated drones.
 add_library(flockxr_embedded embedded/embedded_session.cpp)
 target_include_directories(flockxr_embedded PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(flockxr_embedded PUBLIC flockxr::actors PRIVATE flockxr::options)
+target_link_libraries(flockxr_embedded PUBLIC flockxr::actors flockxr::recording PRIVATE flockxr::options)
 
 # HTTP + WebSocket with Boost.Beast (headers only; kept in one translation unit).
 find_package(Boost 1.81 REQUIRED)
@@ -39,17 +40,24 @@ target_link_libraries(flockxr_net PUBLIC flockxr::actors Boost::headers OpenSSL:
 
 # The server's configuration file (YAML).
 find_package(yaml-cpp REQUIRED)
-add_library(flockxr_server_config config/server_config.cpp)
+add_library(flockxr_server_config config/server_config.cpp config/scenario_text.cpp)
 target_include_directories(flockxr_server_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(flockxr_server_config PUBLIC flockxr_net flockxr::scenario flockxr::drone PRIVATE yaml-cpp flockxr::options)
+target_link_libraries(flockxr_server_config PUBLIC flockxr_net flockxr::scenario flockxr::drone flockxr::recording
+  PRIVATE yaml-cpp flockxr::options)
 
 # The DDS drone link.
 add_subdirectory(dds)
+
+# Session recordings (MCAP) and their replay.
+add_subdirectory(recording)
+add_library(flockxr_replay replay/replay_timeline.cpp replay/replay_actor.cpp replay/replay_library.cpp)
+target_include_directories(flockxr_replay PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(flockxr_replay PUBLIC flockxr::recording flockxr::mcap flockxr::actors PRIVATE flockxr::options)
 
 find_package(CLI11 REQUIRED)
 add_executable(flockxr-server main.cpp)
 target_compile_definitions(flockxr-server PRIVATE
   FLOCKXR_DEFAULT_SCENARIO="${PROJECT_SOURCE_DIR}/deploy/scenarios/paper.yaml"
   FLOCKXR_DEFAULT_WEB_ROOT="${FLOCKXR_WEB_DIST}")
-target_link_libraries(flockxr-server PRIVATE flockxr_embedded flockxr_net flockxr_server_config flockxr_dds_link CLI11::CLI11
+target_link_libraries(flockxr-server PRIVATE flockxr_embedded flockxr_net flockxr_server_config flockxr_dds_link flockxr_replay CLI11::CLI11
   flockxr::options)

@@ -3,10 +3,15 @@
 #include "config/server_config.hpp"
 #include "dds/dds_link.hpp"
 #include "drone/remote_drone_actor.hpp"
+#include "config/scenario_text.hpp"
 #include "embedded/embedded_session.hpp"
+#include "embedded/recording_tap.hpp"
 #include "net/log.hpp"
 #include "net/ws_server.hpp"
+#include "mcap/recover.hpp"
 #include "protocol/codec.hpp"
+#include "recording/session_recorder.hpp"
+#include "replay/replay_library.hpp"
 #include "sim/scenario/scenario.hpp"
 
 #include <CLI/CLI.hpp>
@@ -28,12 +33,52 @@
 namespace {
 std::atomic<bool> g_stop{false};
 void on_signal(int) { g_stop = true; }
+
+/// Returns at SIGINT or SIGTERM, or after `run_for_s` [s] when that is positive.
+void wait_for_stop(double run_for_s) {
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  const auto start = std::chrono::steady_clock::now();
+  while (!g_stop && (run_for_s <= 0.0 || std::chrono::steady_clock::now() - start < std::chrono::duration<double>(run_for_s)))
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+}
+
+/// flockxr-server --replay: the recordings at `path` served to browsers instead of live sessions.
+int serve_replays(caf::actor_system& system, const flockxr::server::ServerConfig& config, const std::string& path,
+                  double run_for_s) {
+  using namespace flockxr;
+  auto replays = replay::spawn_replays(system, path);
+  if (!replays) {
+    std::cerr << "flockxr-server: --replay " << replays.error().reason << "\n";
+    return 1;
+  }
+  server::WsServer web(system, *replays, config.net);
+  const auto started = web.start();
+  const auto stop_replays = [&] {
+    for (const auto& [name, actor] : *replays) caf::anon_send_exit(actor, caf::exit_reason::user_shutdown);
+  };
+  if (const auto* why = std::get_if<std::string>(&started)) {
+    std::cerr << "flockxr-server: " << *why << "\n";
+    stop_replays();
+    return 1;
+  }
+  for (const auto& [name, actor] : *replays) std::cout << "flockxr-server: replay '" << name << "'\n";
+  const char* scheme = config.net.tls.enabled ? "https" : "http";
+  std::cout << "flockxr-server: open " << scheme << "://" << config.net.address << ":" << std::get<unsigned short>(started)
+            << "/  (replays: every visitor a spectator)" << std::endl;
+  wait_for_stop(run_for_s);
+  std::cout << "flockxr-server: shutting down" << std::endl;
+  web.stop("the server is shutting down");
+  stop_replays();
+  return 0;
+}
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace flockxr;
   CLI::App app{"FlockXR server: shared control of simulated drone teams over WebSocket."};
   std::string config_path, scenario_path = FLOCKXR_DEFAULT_SCENARIO, address, web_root, log_level = "info";
+  std::string record_dir, recover_path, recover_out, replay_path;
   int port = -1, dds_domain = -2;
   double run_for_s = 0.0;
   bool self_signed = false;
@@ -50,8 +95,33 @@ int main(int argc, char** argv) {
   app.add_option("--log-level", log_level, "What goes to stderr: error, warn, info (refusals, closes) or debug (every transport end)")
       ->check(CLI::IsMember({"error", "warn", "info", "debug"}))
       ->capture_default_str();
+  app.add_option("--record", record_dir, "Record every session into this directory (MCAP, one file per session run)");
+  app.add_option("--recover", recover_path,
+                 "Rewrite a recording cut short (kill -9, power loss) as a complete indexed MCAP file, then exit");
+  app.add_option("--replay", replay_path,
+                 "Serve a recording (FILE.mcap) or every recording in a directory to browsers, every visitor a spectator, "
+                 "instead of live sessions");
+  app.add_option("--recover-out", recover_out, "Where --recover writes (default: FILE with .recovered.mcap)");
   CLI11_PARSE(app, argc, argv);
+  // A file over the process's size limit (ulimit -f) is a write error the recorder reports,
+  // not a signal that ends the server.
+  std::signal(SIGXFSZ, SIG_IGN);
   server::set_log_level(*server::parse_log_level(log_level));
+
+  if (!recover_path.empty()) {
+    if (recover_out.empty()) {
+      const auto dot = recover_path.rfind(".mcap");
+      recover_out = (dot == std::string::npos ? recover_path : recover_path.substr(0, dot)) + ".recovered.mcap";
+    }
+    const auto report = mcap::recover(recover_path, recover_out);
+    if (!report) {
+      std::cerr << "flockxr-server: --recover " << recover_path << ": " << report.error().reason << "\n";
+      return 1;
+    }
+    std::cout << "flockxr-server: recovered " << report->messages << " messages in " << report->chunks << " chunks of "
+              << recover_path << " into " << recover_out << " (" << report->bytes_dropped << " bytes at the end dropped)\n";
+    return 0;
+  }
 
   auto loaded = config_path.empty() ? server::default_server_config(scenario_path) : server::load_server_config(config_path);
   if (!loaded.config) {
@@ -68,12 +138,18 @@ int main(int argc, char** argv) {
     config.net.tls.self_signed = true;
   }
   if (dds_domain >= 0) config.dds_domain = dds_domain;
+  if (!record_dir.empty())
+    for (auto& entry : config.sessions) {
+      entry.record.enabled = true;
+      entry.record.directory = record_dir;
+    }
   const char* scheme = config.net.tls.enabled ? "https" : "http";
   const char* ws_scheme = config.net.tls.enabled ? "wss" : "ws";
 
   caf::actor_system_config cfg;
   cfg.set("scheduler.policy", caf::atom("sharing"));  // wakes workers at once: no polling sleeps, less CPU
   caf::actor_system system{cfg};
+  if (!replay_path.empty()) return serve_replays(system, config, replay_path, run_for_s);
   // The DDS link, when a scenario has drones that fly over it.
   std::unique_ptr<dds::DdsLink> link;
   std::string link_error;
@@ -98,7 +174,26 @@ int main(int argc, char** argv) {
     return link_error.empty() ? actor : caf::actor{};
   };
 
+  // Recordings open before any session starts: a directory that cannot be written stops the server here.
+  std::map<std::string, std::shared_ptr<recording::SessionRecorder>> recorder_of;
+  for (const auto& entry : config.sessions) {
+    if (!entry.record.enabled) continue;
+    auto scenario_text = server::resolved_scenario_yaml(entry.scenario_path);
+    if (!scenario_text) {
+      std::cerr << "flockxr-server: recording '" << entry.session.name << "': " << scenario_text.error().reason << "\n";
+      return 1;
+    }
+    auto started = recording::SessionRecorder::start(
+        entry.record, {entry.session.name, *scenario_text, entry.scenario_path, server::recorded_settings(config, entry)});
+    if (!started) {
+      std::cerr << "flockxr-server: recording '" << entry.session.name << "': " << started.error().reason << "\n";
+      return 1;
+    }
+    recorder_of[entry.session.name] = std::move(*started);
+  }
+
   std::vector<server::EmbeddedSession> sessions;
+  std::vector<std::shared_ptr<recording::SessionRecorder>> recorders;
   std::map<std::string, caf::actor> by_name;
   std::map<std::string, caf::actor> session_of_drone;  // the px4 drones' sessions, for their reports
   for (const auto& entry : config.sessions) {
@@ -114,8 +209,22 @@ int main(int argc, char** argv) {
                                                dds::Px4Action::kHold};
         return link->px4_action(a.drone_id, kActions[static_cast<std::size_t>(a.action)]);
       };
+    std::shared_ptr<recording::SessionRecorder> recorder = recorder_of[entry.session.name];
+    if (recorder) {
+      session_config.observer = std::make_shared<server::RecordingTap>(recorder);
+      session_config.observer_snapshot_period_s = entry.record.snapshot_period_s;
+    }
     sessions.push_back(server::spawn_embedded_session(system, entry.scenario, session_config, remote));
     by_name[entry.session.name] = sessions.back().session;
+    if (recorder) {
+      // A full disk or the size limit: a log line and a notice to the session's admins; the session goes on.
+      recorder->on_stopped([session = sessions.back().session](const std::string& reason) {
+        server::log_line(server::LogLevel::kWarn, reason);
+        caf::anon_send(session, actors::notice_atom::value, reason);
+      });
+      std::cout << "flockxr-server: recording session '" << entry.session.name << "' to " << recorder->path() << "\n";
+      recorders.push_back(std::move(recorder));
+    }
     for (const auto& id : linked) session_of_drone[id] = sessions.back().session;
   }
   const auto started_at = std::chrono::steady_clock::now();
@@ -132,6 +241,12 @@ int main(int argc, char** argv) {
       std::cout << link->summary() << std::flush;
     }
     for (const auto& s : sessions) server::stop(s);
+    for (const auto& r : recorders) {
+      r->stop();  // what is queued goes to the file, then its summary and footer
+      const auto c = r->counters();
+      std::cout << "flockxr-server: recorded " << c.messages_written << " messages (" << c.messages_dropped << " dropped, "
+                << c.bytes_written << " bytes) to " << r->path() << "\n";
+    }
   };
   if (!link_error.empty()) {
     std::cerr << "flockxr-server: " << link_error << "\n";
@@ -167,11 +282,7 @@ int main(int argc, char** argv) {
   std::cout << "flockxr-server: open " << scheme << "://" << config.net.address << ":" << bound << "/  (WebSocket "
             << ws_scheme << "://" << config.net.address << ":" << bound << "/ws, health /healthz)" << std::endl;
 
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
-  const auto start = std::chrono::steady_clock::now();
-  while (!g_stop && (run_for_s <= 0.0 || std::chrono::steady_clock::now() - start < std::chrono::duration<double>(run_for_s)))
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  wait_for_stop(run_for_s);
 
   std::cout << "flockxr-server: shutting down" << std::endl;
   web.stop("the server is shutting down");  // every client is told why

@@ -32,6 +32,8 @@ using snapshot_atom = caf::atom_constant<caf::atom("snapshot")>;  ///< (snapshot
 using pose_atom = caf::atom_constant<caf::atom("pose")>;        ///< (pose, member id, MemberPose)
 using drone_action_atom = caf::atom_constant<caf::atom("droneact")>;  ///< (drone_action, member id, DroneAction)
 using members_atom = caf::atom_constant<caf::atom("members")>;  ///< (members): the session relays poses
+using notice_atom = caf::atom_constant<caf::atom("notice")>;    ///< (notice, text): a fault the admins must hear of
+using replay_atom = caf::atom_constant<caf::atom("replay")>;    ///< (replay, member id, ReplayControl): a replay's viewer
 
 // Team, drones, map, planner.
 using tick_atom = caf::atom_constant<caf::atom("tick")>;        ///< an actor's periodic work
@@ -63,6 +65,7 @@ CAF_ALLOW_UNSAFE_MESSAGE_TYPE(flockxr::protocol::UserTarget)
 CAF_ALLOW_UNSAFE_MESSAGE_TYPE(flockxr::protocol::FinalGoal)
 CAF_ALLOW_UNSAFE_MESSAGE_TYPE(flockxr::protocol::MemberPose)
 CAF_ALLOW_UNSAFE_MESSAGE_TYPE(flockxr::protocol::DroneAction)
+CAF_ALLOW_UNSAFE_MESSAGE_TYPE(flockxr::protocol::ReplayControl)
 CAF_ALLOW_UNSAFE_MESSAGE_TYPE(flockxr::protocol::Frame)
 CAF_ALLOW_UNSAFE_MESSAGE_TYPE(std::optional<flockxr::team::Marker>)
 CAF_ALLOW_UNSAFE_MESSAGE_TYPE(Eigen::Vector3d)

@@ -13,6 +13,8 @@ namespace {
 
 /// (lease_due, at [s]): a lease deadline (staleness or a takeover timeout) may be reached.
 using lease_due_atom = caf::atom_constant<caf::atom("leasedue")>;
+/// (observer_snapshot): time for the observer's next map snapshot.
+using observer_snapshot_atom = caf::atom_constant<caf::atom("obsnap")>;
 
 struct Member {
   caf::actor handle;
@@ -51,6 +53,7 @@ void send_error(caf::event_based_actor* self, const caf::actor& to, protocol::Er
 }
 
 void broadcast(caf::event_based_actor* self, const SessionState& s, const protocol::Frame& frame) {
+  if (s.config.observer) s.config.observer->broadcast(frame);
   const bool delta = protocol::server_message_of(frame) == protocol::ServerMessage::kDelta;
   for (const auto& [id, m] : s.members)
     if (!(delta && m.awaiting_snapshot)) self->send(m.handle, frame_atom::value, frame);
@@ -155,22 +158,40 @@ std::chrono::milliseconds period(const SessionConfig& c) {
   return std::chrono::milliseconds(static_cast<long>(c.status_period_s * 1000.0));
 }
 
-/// True when member `id` may command the team with `epoch` and the position lies inside the
-/// geofence; otherwise the member gets an Error frame naming the cause.
-bool admit_command(caf::event_based_actor* self, const SessionState& s, session::MemberId id, std::uint64_t epoch,
-                   const Eigen::Vector3d& position, const char* what) {
+/// Empty when member `id` may command the team with `epoch` and the position lies inside the
+/// geofence; otherwise the member gets an Error frame naming the cause, which is returned.
+std::string refuse_command(caf::event_based_actor* self, const SessionState& s, session::MemberId id, std::uint64_t epoch,
+                           const Eigen::Vector3d& position, const char* what) {
   const auto member = s.members.find(id);
-  if (member == s.members.end()) return false;
+  if (member == s.members.end()) return "not a member";
   const auto check = s.lease.check_command(id, epoch, seconds_since(self, s));
   if (!check.ok()) {
-    send_error(self, member->second.handle, code_of(check.error), std::string(what) + " refused: " + session::to_string(check.error));
-    return false;
+    std::string why = std::string(what) + " refused: " + session::to_string(check.error);
+    send_error(self, member->second.handle, code_of(check.error), why);
+    return why;
   }
-  if (const auto why = outside_fence(s.config, position, what); !why.empty()) {
+  if (auto why = outside_fence(s.config, position, what); !why.empty()) {
     send_error(self, member->second.handle, protocol::ErrorCode::kOutOfGeofence, why);
-    return false;
+    return why;
   }
-  return true;
+  return {};
+}
+
+/// Tells the observer (if any) of member `id`'s command and what became of it (`refusal`
+/// empty: carried out).
+void observe_command(const SessionState& s, session::MemberId id, protocol::ClientMessage command, std::string refusal) {
+  if (!s.config.observer) return;
+  const auto member = s.members.find(id);
+  if (member == s.members.end()) return;
+  const bool accepted = refusal.empty();
+  s.config.observer->command(
+      {id, member->second.role, member->second.name, accepted, std::move(refusal), std::move(command)});
+}
+
+/// The next map snapshot for the observer.
+void arm_observer_snapshot(caf::event_based_actor* self, const SessionState& s) {
+  const auto period = std::chrono::milliseconds(static_cast<long>(s.config.observer_snapshot_period_s * 1000.0));
+  self->delayed_send(self, period, observer_snapshot_atom::value);
 }
 
 }  // namespace
@@ -181,6 +202,7 @@ caf::behavior session_actor(caf::event_based_actor* self, SessionConfig config, 
   if (state->config.goal) state->goal = protocol::encode_final_goal({0, *state->config.goal});
   if (state->config.status_period_s > 0.0)
     self->delayed_send(self, period(state->config), tick_atom::value);
+  if (state->config.observer && map) self->send(self, observer_snapshot_atom::value);
 
   return {
       [=](join_atom, const caf::actor& member, const protocol::Hello& hello) -> session::MemberId {
@@ -243,14 +265,19 @@ caf::behavior session_actor(caf::event_based_actor* self, SessionConfig config, 
           case protocol::ControlAction::kForceTake: r = s.lease.force_take(id, role, now); break;
         }
         if (!r.ok()) send_error(self, member->second.handle, code_of(r.error), session::to_string(r.error));
+        observe_command(s, id, m, r.ok() ? std::string() : std::string(session::to_string(r.error)));
         lease_changed(self, s, before);
       },
       [=](target_atom, session::MemberId id, const protocol::UserTarget& m) {
-        if (admit_command(self, *state, id, m.epoch, m.position, "user_target"))
+        auto refusal = refuse_command(self, *state, id, m.epoch, m.position, "user_target");
+        if (refusal.empty())
           self->send(state->team, marker_atom::value, std::optional<team::Marker>{team::Marker{m.position, m.velocity}});
+        observe_command(*state, id, m, std::move(refusal));
       },
       [=](goal_atom, session::MemberId id, const protocol::FinalGoal& m) {
-        if (!admit_command(self, *state, id, m.epoch, m.position, "final_goal")) return;
+        auto refusal = refuse_command(self, *state, id, m.epoch, m.position, "final_goal");
+        observe_command(*state, id, m, refusal);
+        if (!refusal.empty()) return;
         self->send(state->team, final_atom::value, m.position);
         state->goal = protocol::encode_final_goal(m);
         broadcast(self, *state, state->goal);
@@ -258,11 +285,29 @@ caf::behavior session_actor(caf::event_based_actor* self, SessionConfig config, 
       [=](drone_action_atom, session::MemberId id, const protocol::DroneAction& m) {
         const auto member = state->members.find(id);
         if (member == state->members.end()) return;
-        if (member->second.role != session::Role::kAdmin)
-          return send_error(self, member->second.handle, protocol::ErrorCode::kUnauthorized,
-                            "only an admin may arm a drone or switch its mode");
+        if (member->second.role != session::Role::kAdmin) {
+          const std::string why = "only an admin may arm a drone or switch its mode";
+          send_error(self, member->second.handle, protocol::ErrorCode::kUnauthorized, why);
+          return observe_command(*state, id, m, why);
+        }
         const std::string why = state->config.drone_action ? state->config.drone_action(m) : "this session has no drone autopilot link";
         if (!why.empty()) send_error(self, member->second.handle, protocol::ErrorCode::kInvalidValue, why);
+        observe_command(*state, id, m, why);
+      },
+      [=](notice_atom, const std::string& text) {
+        for (const auto& [id, m] : state->members)
+          if (m.role == session::Role::kAdmin) send_error(self, m.handle, protocol::ErrorCode::kInternal, text);
+      },
+      [=](observer_snapshot_atom) {
+        self->request(map, caf::infinite, snapshot_atom::value).then([=](const protocol::Frame& snapshot) {
+          state->config.observer->map_snapshot(snapshot);
+        });
+        arm_observer_snapshot(self, *state);
+      },
+      [=](replay_atom, session::MemberId id, const protocol::ReplayControl&) {
+        if (const auto member = state->members.find(id); member != state->members.end())
+          send_error(self, member->second.handle, protocol::ErrorCode::kUnknownType,
+                     "replay_control: session '" + state->config.name + "' is live, not a replay");
       },
       [=](pose_atom, session::MemberId id, const protocol::MemberPose& pose) {
         const auto member = state->members.find(id);

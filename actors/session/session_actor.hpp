@@ -2,9 +2,11 @@
 
 #include "common/messages.hpp"
 #include "session/core/control_lease.hpp"
+#include "session/session_observer.hpp"
 
 #include <functional>
 #include <map>
+#include <memory>
 #include <optional>
 #include <set>
 #include <string>
@@ -37,6 +39,11 @@ struct SessionConfig {
   /// Carries out an admin's drone_action (arm, offboard, ... on a px4 drone's autopilot);
   /// returns "" or why it cannot. None: every drone_action is refused.
   std::function<std::string(const protocol::DroneAction&)> drone_action;
+  /// Sees every broadcast and every member's command (a recorder); none: nobody.
+  std::shared_ptr<SessionObserver> observer;
+  /// With an observer: a map snapshot for it at the start and this often [s] (a replay rebuilds
+  /// the map at a seek from the last snapshot before it and the deltas after it).
+  double observer_snapshot_period_s = 10.0;
 };
 
 /// The session actor: members with roles, the control lease, and the gate between the
@@ -47,7 +54,9 @@ struct SessionConfig {
 /// `map` (may be invalid) gives each new member a snapshot of the map; the session forwards
 /// every (frame, Frame) it receives (team state, plans, map deltas, drone reports) to all
 /// members. A drone_action is carried out for admins only (config.drone_action); operators
-/// and spectators are refused with Unauthorized.
+/// and spectators are refused with Unauthorized. (notice, text) tells the admins (an Error
+/// frame, kInternal) of a fault that leaves the session running, such as a recording that
+/// stopped.
 caf::behavior session_actor(caf::event_based_actor* self, SessionConfig config, caf::actor team,
                             caf::actor map);
 

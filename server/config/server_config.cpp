@@ -67,6 +67,25 @@ void read_takeover_timeout(Section& s, double& takeover_timeout_s) {
   config::require_positive(s, "takeover_timeout_s", takeover_timeout_s);
 }
 
+/// A session's `record:` section; its directory is relative to the configuration's folder.
+void read_record(Section s, const std::filesystem::path& folder, recording::RecordingConfig& r) {
+  r.enabled = true;
+  s.read("enabled", r.enabled);
+  s.read("directory", r.directory);
+  if (r.directory.empty()) s.fail("directory", "must not be empty");
+  r.directory = (folder / r.directory).lexically_normal().string();
+  double max_mb = static_cast<double>(r.max_bytes >> 20);
+  s.read("max_size_mb", max_mb);
+  if (max_mb < 1.0) s.fail("max_size_mb", "must be at least 1");
+  r.max_bytes = static_cast<std::uint64_t>(max_mb * 1024.0 * 1024.0);
+  std::string compression = recording::to_string(r.compression);
+  s.read("compression", compression);
+  if (!recording::parse_compression(compression, r.compression)) s.fail("compression", "expected zstd, lz4 or none");
+  s.read("snapshot_period_s", r.snapshot_period_s);
+  config::require_positive(s, "snapshot_period_s", r.snapshot_period_s);
+  s.finish();
+}
+
 ServerConfig parse(const YAML::Node& root_node, const std::filesystem::path& folder) {
   ServerConfig out;
   Section root(root_node, "");
@@ -199,6 +218,7 @@ ServerConfig parse(const YAML::Node& root_node, const std::filesystem::path& fol
       g.finish();
       e.session.geofence = std::make_pair(lo, hi);
     }
+    if (const auto rec = s.get("record")) read_record(Section(rec, s.child("record")), folder, e.record);
     s.finish();
     const std::filesystem::path scenario = folder / e.scenario_path;
     auto loaded = sim::load_scenario(scenario.string());
@@ -265,6 +285,43 @@ std::vector<std::string> describe_access(const ServerConfig& config) {
     lines.push_back(line);
   }
   return lines;
+}
+
+}  // namespace flockxr::server
+
+namespace flockxr::server {
+
+std::map<std::string, std::string> recorded_settings(const ServerConfig& config, const SessionEntry& session) {
+  std::map<std::string, std::string> out;
+  const auto& net = config.net;
+  out["listen.address"] = net.address;
+  out["listen.port"] = std::to_string(net.port);
+  out["tls.enabled"] = net.tls.enabled ? "true" : "false";
+  out["limits.max_frame_bytes"] = std::to_string(net.max_frame_bytes);
+  out["limits.max_queue_bytes"] = std::to_string(net.max_queue_bytes);
+  out["limits.rate_limit_per_s"] = std::to_string(net.rate_limit_per_s);
+  out["session.name"] = session.session.name;
+  out["session.scenario"] = session.scenario_path;
+  out["session.lease_stale_after_s"] = std::to_string(session.session.lease_stale_after_s);
+  out["session.takeover_timeout_s"] = std::to_string(session.session.takeover_timeout_s);
+  for (const auto& [name, role] : kRoles) {
+    const auto token = session.session.tokens.find(role);
+    const bool open = session.session.open_roles.count(role) > 0;
+    out[std::string("session.roles.") + name] = token != session.session.tokens.end() && !token->second.empty() ? "token set"
+                                                : open                                                            ? "open"
+                                                                                                                  : "default";
+  }
+  if (session.session.geofence) {
+    const auto& [lo, hi] = *session.session.geofence;
+    out["session.geofence"] = "[" + std::to_string(lo.x()) + ", " + std::to_string(lo.y()) + ", " + std::to_string(lo.z()) +
+                              "] .. [" + std::to_string(hi.x()) + ", " + std::to_string(hi.y()) + ", " +
+                              std::to_string(hi.z()) + "]";
+  }
+  out["dds.domain"] = std::to_string(config.dds_domain);
+  out["record.compression"] = recording::to_string(session.record.compression);
+  out["record.max_bytes"] = std::to_string(session.record.max_bytes);
+  out["record.snapshot_period_s"] = std::to_string(session.record.snapshot_period_s);
+  return out;
 }
 
 }  // namespace flockxr::server

@@ -2,9 +2,11 @@
 
 #include "drone/core/link_codec.hpp"
 #include "net/ws_server.hpp"
+#include "recording/recording_config.hpp"
 #include "session/session_actor.hpp"
 #include "sim/scenario/scenario.hpp"
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,6 +18,8 @@ struct SessionEntry {
   actors::SessionConfig session;
   std::string scenario_path;  ///< resolved against the config file's folder
   sim::Scenario scenario;
+  /// Whether and where the session's runs are recorded (`record:`; `--record DIR` turns it on).
+  recording::RecordingConfig record;
 };
 
 /// Everything flockxr-server runs with (deploy/server.yaml documents each key).
@@ -50,5 +54,10 @@ ServerConfigResult default_server_config(const std::string& scenario_path);
 /// One line per session saying which roles anyone may join without a token, for the start
 /// banner (e.g. "session 'paper': open to anyone as spectator, operator, admin (no token set)").
 std::vector<std::string> describe_access(const ServerConfig& config);
+
+/// The settings a recording of `session` keeps (MCAP metadata "server_config"): listen address,
+/// limits, TLS on or off, the session's roles and geofence, the DDS link; never a secret: a
+/// token shows as "set", a key file not at all.
+std::map<std::string, std::string> recorded_settings(const ServerConfig& config, const SessionEntry& session);
 
 }  // namespace flockxr::server

@@ -264,6 +264,8 @@ caf::behavior connection_actor(caf::event_based_actor* self, std::weak_ptr<Conne
                 self->send(*joined, actors::pose_atom::value, *member, m);
               } else if constexpr (std::is_same_v<T, protocol::DroneAction>) {
                 self->send(*joined, actors::drone_action_atom::value, *member, m);
+              } else if constexpr (std::is_same_v<T, protocol::ReplayControl>) {
+                self->send(*joined, actors::replay_atom::value, *member, m);
               } else {
                 static_assert(std::is_same_v<T, protocol::FinalGoal>, "a client message without a route");
                 self->send(*joined, actors::goal_atom::value, *member, m);

@@ -129,6 +129,17 @@ DecodedFrame decode_message(const fb::Envelope& envelope, const DecodeLimits& li
       if (out.drone_id.empty()) return {refuse(ErrorCode::kInvalidValue, "drone_action.drone_id is missing")};
       return {ClientMessage{out}};
     }
+    case fb::Message::ReplayControl: {
+      const auto* m = envelope.message_as_ReplayControl();
+      const auto action = static_cast<std::int8_t>(m->action());
+      if (action < 0 || action > 3) return {refuse(ErrorCode::kInvalidValue, "replay_control.action is not a known action")};
+      ReplayControl out{static_cast<ReplayAction>(action), m->position_s(), m->speed()};
+      if (!std::isfinite(out.position_s) || out.position_s < 0.0)
+        return {refuse(ErrorCode::kInvalidValue, "replay_control.position_s is not a finite time from the start")};
+      if (out.action == ReplayAction::kSetSpeed && !(out.speed >= kMinReplaySpeed && out.speed <= kMaxReplaySpeed))
+        return {refuse(ErrorCode::kInvalidValue, "replay_control.speed is not within 0.25 to 4")};
+      return {ClientMessage{out}};
+    }
     case fb::Message::NONE:
       return {refuse(ErrorCode::kBadFrame, "the envelope holds no message")};
     default:
@@ -188,6 +199,8 @@ ServerMessage server_message_of(const Frame& frame) {
     case fb::Message::Error: return ServerMessage::kError;
     case fb::Message::Pong: return ServerMessage::kPong;
     case fb::Message::Members: return ServerMessage::kMembers;
+    case fb::Message::DroneReport: return ServerMessage::kDroneReport;
+    case fb::Message::ReplayStatus: return ServerMessage::kReplayStatus;
     default: return ServerMessage::kOther;
   }
 }
@@ -268,6 +281,14 @@ Frame encode_drone_report(const DroneReport& m) {
   return finish(b, fb::Message::DroneReport, fb::CreateDroneReport(b, id, m.time_s, text));
 }
 
+Frame encode_replay_status(const ReplayStatus& m) {
+  flatbuffers::FlatBufferBuilder b(128);
+  const auto name = b.CreateString(m.recording);
+  return finish(b, fb::Message::ReplayStatus,
+                fb::CreateReplayStatus(b, name, m.start_unix_s, m.duration_s, m.position_s, m.session_time_s, m.playing,
+                                       static_cast<float>(m.speed)));
+}
+
 Frame encode_pong(const Pong& m) {
   flatbuffers::FlatBufferBuilder b(64);
   return finish(b, fb::Message::Pong, fb::CreatePong(b, m.nonce, m.client_time_s, m.server_time_s));
@@ -308,37 +329,60 @@ Frame encode_members(const std::vector<MemberInfo>& members) {
   return finish(b, fb::Message::Members, fb::CreateMembers(b, list));
 }
 
-Frame encode_client(const ClientMessage& message) {
-  flatbuffers::FlatBufferBuilder b(128);
+namespace {
+
+/// The envelope of a client message, built into `b` (not finished).
+flatbuffers::Offset<fb::Envelope> build_client_envelope(flatbuffers::FlatBufferBuilder& b, const ClientMessage& message) {
+  const auto envelope = [&](fb::Message type, auto table) { return fb::CreateEnvelope(b, kProtocolVersion, type, table.Union()); };
   return std::visit(
-      [&](const auto& m) -> Frame {
+      [&](const auto& m) -> flatbuffers::Offset<fb::Envelope> {
         using T = std::decay_t<decltype(m)>;
         if constexpr (std::is_same_v<T, Hello>) {
           const auto session = b.CreateString(m.session), token = b.CreateString(m.token), name = b.CreateString(m.name);
-          return finish(b, fb::Message::Hello,
-                        fb::CreateHello(b, m.protocol_version, session, static_cast<fb::Role>(m.role), token, name));
+          return envelope(fb::Message::Hello,
+                          fb::CreateHello(b, m.protocol_version, session, static_cast<fb::Role>(m.role), token, name));
         } else if constexpr (std::is_same_v<T, TakeControl>) {
-          return finish(b, fb::Message::TakeControl,
-                        fb::CreateTakeControl(b, static_cast<fb::ControlAction>(m.action), m.epoch, m.target_member));
+          return envelope(fb::Message::TakeControl,
+                          fb::CreateTakeControl(b, static_cast<fb::ControlAction>(m.action), m.epoch, m.target_member));
         } else if constexpr (std::is_same_v<T, UserTarget>) {
           const fb::Vec3 p = vec3(m.position), v = vec3(m.velocity);
-          return finish(b, fb::Message::UserTarget, fb::CreateUserTarget(b, m.epoch, &p, &v));
+          return envelope(fb::Message::UserTarget, fb::CreateUserTarget(b, m.epoch, &p, &v));
         } else if constexpr (std::is_same_v<T, FinalGoal>) {
           const fb::Vec3 p = vec3(m.position);
-          return finish(b, fb::Message::FinalGoal, fb::CreateFinalGoal(b, m.epoch, &p));
+          return envelope(fb::Message::FinalGoal, fb::CreateFinalGoal(b, m.epoch, &p));
         } else if constexpr (std::is_same_v<T, MemberPose>) {
           const PoseStructs pose(m);
-          return finish(b, fb::Message::MemberPose,
-                        fb::CreateMemberPose(b, PoseStructs::ptr(pose.head_position), PoseStructs::ptr(pose.head_orientation),
-                                             PoseStructs::ptr(pose.marker)));
+          return envelope(fb::Message::MemberPose,
+                          fb::CreateMemberPose(b, PoseStructs::ptr(pose.head_position), PoseStructs::ptr(pose.head_orientation),
+                                               PoseStructs::ptr(pose.marker)));
         } else if constexpr (std::is_same_v<T, DroneAction>) {
           const auto id = b.CreateString(m.drone_id);
-          return finish(b, fb::Message::DroneAction, fb::CreateDroneAction(b, id, static_cast<fb::DroneActionKind>(m.action)));
+          return envelope(fb::Message::DroneAction, fb::CreateDroneAction(b, id, static_cast<fb::DroneActionKind>(m.action)));
+        } else if constexpr (std::is_same_v<T, ReplayControl>) {
+          return envelope(fb::Message::ReplayControl, fb::CreateReplayControl(b, static_cast<fb::ReplayAction>(m.action),
+                                                                              m.position_s, static_cast<float>(m.speed)));
         } else {
-          return finish(b, fb::Message::Ping, fb::CreatePing(b, m.nonce, m.client_time_s));
+          return envelope(fb::Message::Ping, fb::CreatePing(b, m.nonce, m.client_time_s));
         }
       },
       message);
+}
+
+}  // namespace
+
+Frame encode_client(const ClientMessage& message) {
+  flatbuffers::FlatBufferBuilder b(128);
+  fb::FinishEnvelopeBuffer(b, build_client_envelope(b, message));
+  return std::make_shared<const std::vector<std::uint8_t>>(b.GetBufferPointer(), b.GetBufferPointer() + b.GetSize());
+}
+
+std::vector<std::uint8_t> encode_recorded_command(const RecordedCommand& c) {
+  flatbuffers::FlatBufferBuilder b(192);
+  const auto name = b.CreateString(c.member_name);
+  const auto refusal = b.CreateString(c.refusal);
+  const auto command = build_client_envelope(b, c.command);
+  b.Finish(fb::CreateRecordedCommand(b, c.member_id, static_cast<fb::Role>(c.role), name, c.accepted, refusal, command));
+  return {b.GetBufferPointer(), b.GetBufferPointer() + b.GetSize()};
 }
 
 }  // namespace flockxr::protocol

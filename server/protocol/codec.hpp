@@ -22,7 +22,10 @@ struct DecodeLimits {
 DecodedFrame decode_client_frame(std::span<const std::uint8_t> bytes, const DecodeLimits& limits = {});
 
 /// Which server message a frame holds (for send priorities), from its envelope.
-enum class ServerMessage { kWelcome, kTeamState, kSnapshot, kDelta, kFinalGoal, kPlan, kControlStatus, kError, kPong, kMembers, kOther };
+enum class ServerMessage {
+  kWelcome, kTeamState, kSnapshot, kDelta, kFinalGoal, kPlan, kControlStatus, kError, kPong, kMembers, kDroneReport,
+  kReplayStatus, kOther
+};
 ServerMessage server_message_of(const Frame& frame);
 
 // Server -> client encoders: each returns one frame, ready to share.
@@ -37,6 +40,11 @@ Frame encode_error(const ProtocolError& error);
 Frame encode_pong(const Pong& message);
 Frame encode_members(const std::vector<MemberInfo>& members);
 Frame encode_drone_report(const DroneReport& report);
+Frame encode_replay_status(const ReplayStatus& status);
+
+/// A recorded command: a RecordedCommand table as the buffer's root (no envelope, no file
+/// identifier), the schema name flockxr.wire.RecordedCommand in a recording.
+std::vector<std::uint8_t> encode_recorded_command(const RecordedCommand& command);
 
 // Client -> server encoders, for the headless client and the tests.
 Frame encode_client(const ClientMessage& message);

@@ -102,7 +102,22 @@ struct DroneAction {
   DroneActionKind action = DroneActionKind::kHold;
 };
 
-using ClientMessage = std::variant<Hello, TakeControl, UserTarget, FinalGoal, Ping, MemberPose, DroneAction>;
+/// What a replay's viewer may ask (schema/flockxr.fbs ReplayAction).
+enum class ReplayAction : std::uint8_t { kPlay = 0, kPause = 1, kSeek = 2, kSetSpeed = 3 };
+
+/// The replay's speeds a viewer may set (multiples of real time).
+inline constexpr double kMinReplaySpeed = 0.25;
+inline constexpr double kMaxReplaySpeed = 4.0;
+
+/// replay_control: play, pause, seek to `position_s` [s from the recording's first message] or
+/// set `speed` (kMinReplaySpeed to kMaxReplaySpeed); only a replay accepts it.
+struct ReplayControl {
+  ReplayAction action = ReplayAction::kPause;
+  double position_s = 0.0;
+  double speed = 1.0;
+};
+
+using ClientMessage = std::variant<Hello, TakeControl, UserTarget, FinalGoal, Ping, MemberPose, DroneAction, ReplayControl>;
 
 /// Why a frame was refused: the code and a reason a person can read.
 struct ProtocolError {
@@ -173,6 +188,27 @@ struct DroneReport {
   std::string drone_id;
   double time_s = 0.0;  ///< the session's clock [s]
   std::string text;
+};
+
+/// replay_status: where a replay stands (server -> client, in a replay only).
+struct ReplayStatus {
+  std::string recording;        ///< the recording's file name
+  double start_unix_s = 0.0;    ///< wall-clock time of its first message [s since 1970]
+  double duration_s = 0.0;      ///< first to last message [s]
+  double position_s = 0.0;      ///< where the replay stands [s from the first message]
+  double session_time_s = 0.0;  ///< the recorded session's clock there [s]
+  bool playing = false;
+  double speed = 1.0;           ///< multiple of real time
+};
+
+/// A command a member sent that changes the session, as a recording keeps it.
+struct RecordedCommand {
+  std::uint64_t member_id = 0;
+  session::Role role = session::Role::kSpectator;
+  std::string member_name;
+  bool accepted = false;
+  std::string refusal;  ///< why it was refused; empty when accepted
+  ClientMessage command;
 };
 
 struct Pong {

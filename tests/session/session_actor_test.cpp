@@ -451,4 +451,62 @@ CAF_TEST(only an admin may ask a drone autopilot for an action and operators and
   CAF_CHECK_EQUAL(errors[0]->message_as_Error()->reason()->str(), "no drone 'drone9'");
 }
 
+namespace {
+
+/// What a session showed its observer.
+struct SeenByObserver final : SessionObserver {
+  std::vector<protocol::Frame> broadcasts;
+  std::vector<protocol::RecordedCommand> commands;
+  void broadcast(const protocol::Frame& f) override { broadcasts.push_back(f); }
+  void map_snapshot(const protocol::Frame& f) override { broadcasts.push_back(f); }
+  void command(const protocol::RecordedCommand& c) override { commands.push_back(c); }
+};
+
+}  // namespace
+
+CAF_TEST(an observer sees every broadcast and every command with who sent it and what became of it) {
+  auto seen = std::make_shared<SeenByObserver>();
+  SessionConfig config;
+  config.name = "lab";
+  config.status_period_s = 0.0;
+  config.observer = seen;
+  session = sys.spawn(session_actor, config, team, caf::actor{});
+  run();
+  const auto a = join(session::Role::kOperator, "", "ada");
+  const auto b = join(session::Role::kSpectator, "", "bob");
+  control(a, protocol::ControlAction::kAcquire);
+  control(b, protocol::ControlAction::kAcquire);
+  const auto epoch = epoch_seen(a);
+  self->send(session, target_atom::value, a.id, protocol::UserTarget{epoch, Eigen::Vector3d(1, 2, 1), Eigen::Vector3d::Zero()});
+  self->send(session, target_atom::value, a.id, protocol::UserTarget{epoch - 1, Eigen::Vector3d(1, 2, 1), Eigen::Vector3d::Zero()});
+  run();
+
+  CAF_REQUIRE_EQUAL(seen->commands.size(), 4u);
+  const auto& take = seen->commands[0];
+  CAF_CHECK_EQUAL(take.member_id, a.id);
+  CAF_CHECK_EQUAL(take.member_name, "ada");
+  CAF_CHECK(take.role == session::Role::kOperator);
+  CAF_CHECK(take.accepted);
+  CAF_CHECK(std::holds_alternative<protocol::TakeControl>(take.command));
+  const auto& refused = seen->commands[1];
+  CAF_CHECK_EQUAL(refused.member_id, b.id);
+  CAF_CHECK(refused.role == session::Role::kSpectator);
+  CAF_CHECK(!refused.accepted);
+  CAF_CHECK(refused.refusal.find("spectator") != std::string::npos);
+  CAF_CHECK(seen->commands[2].accepted);
+  CAF_CHECK(std::holds_alternative<protocol::UserTarget>(seen->commands[2].command));
+  CAF_CHECK(!seen->commands[3].accepted);
+  CAF_CHECK(seen->commands[3].refusal.find("epoch") != std::string::npos);
+
+  // Every frame the members got from a broadcast, the observer got too, in the same order.
+  std::vector<protocol::Frame> broadcast_to_a;
+  for (const auto& f : a.inbox->frames)
+    if (protocol::server_message_of(f) == protocol::ServerMessage::kControlStatus) broadcast_to_a.push_back(f);
+  std::vector<protocol::Frame> statuses;
+  for (const auto& f : seen->broadcasts)
+    if (protocol::server_message_of(f) == protocol::ServerMessage::kControlStatus) statuses.push_back(f);
+  CAF_REQUIRE_EQUAL(statuses.size(), broadcast_to_a.size());
+  for (std::size_t i = 0; i < statuses.size(); ++i) CAF_CHECK(*statuses[i] == *broadcast_to_a[i]);
+}
+
 CAF_TEST_FIXTURE_SCOPE_END()

@@ -111,12 +111,34 @@ add_executable(flockxr_dds_bad_samples dds/bad_samples.cpp)
 target_link_libraries(flockxr_dds_bad_samples PRIVATE flockxr::dds flockxr::options)
 add_executable(flockxr_dds_command_probe dds/command_probe.cpp)
 target_link_libraries(flockxr_dds_command_probe PRIVATE flockxr::dds flockxr::options)
-# Each test that opens DDS has a domain of its own (they run in parallel): 41-44, 61-62, 64-66
-# here and in the browser tests, 63 in discovery_test.cpp, 60 in the container test.
+# Each test that opens DDS has a domain of its own (they run in parallel): 41-44, 46, 61-62,
+# 64-66 here and in the browser tests, 45 in link_tap_test.cpp, 63 in discovery_test.cpp, 60 in
+# the container test.
 set(FLOCKXR_DDS_TEST_ENV "CYCLONEDDS_URI=file://${CMAKE_CURRENT_SOURCE_DIR}/dds/cyclonedds-loopback.xml")
 add_executable(flockxr_dds_discovery_tests dds/discovery_test.cpp)
 target_link_libraries(flockxr_dds_discovery_tests PRIVATE flockxr::dds flockxr_doctest_main flockxr::options)
 doctest_discover_tests(flockxr_dds_discovery_tests TEST_PREFIX "dds discovery: " PROPERTIES ENVIRONMENT "${FLOCKXR_DDS_TEST_ENV}")
+# The link's tap for recordings (link_tap_test.cpp, domain 45), the samples' CDR and their ROS 2
+# definitions; tap_dump writes tapped samples for the Node decoder below (domain 46).
+add_library(flockxr_dds_tap_fixture STATIC dds/tap_fixture.cpp)
+target_link_libraries(flockxr_dds_tap_fixture PUBLIC flockxr_dds_link PRIVATE flockxr::options)
+add_executable(flockxr_dds_tap_tests dds/link_tap_test.cpp dds/cdr_test.cpp dds/ros2_definitions_test.cpp)
+target_link_libraries(flockxr_dds_tap_tests PRIVATE flockxr_dds_tap_fixture flockxr_doctest_main flockxr::options)
+doctest_discover_tests(flockxr_dds_tap_tests TEST_PREFIX "dds tap: " PROPERTIES ENVIRONMENT "${FLOCKXR_DDS_TEST_ENV}" TIMEOUT 60)
+add_executable(flockxr_dds_tap_dump dds/tap_dump.cpp)
+target_link_libraries(flockxr_dds_tap_dump PRIVATE flockxr_dds_tap_fixture flockxr::options)
+# Outside FlockXR's code: @foxglove/rosmsg and @foxglove/rosmsg2-serialization from webxr/node_modules
+# (scripts/install-deps.sh) parse the definitions and decode the tapped CDR.
+find_program(FLOCKXR_NODE node)
+if(FLOCKXR_NODE AND EXISTS ${PROJECT_SOURCE_DIR}/webxr/node_modules/@foxglove/rosmsg2-serialization)
+  add_test(NAME "dds: tapped samples decode from their ros2msg definitions with @foxglove/rosmsg2-serialization"
+           COMMAND ${FLOCKXR_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/dds/ros2_cdr_decode_test.mjs)
+  set_tests_properties("dds: tapped samples decode from their ros2msg definitions with @foxglove/rosmsg2-serialization"
+    PROPERTIES TIMEOUT 90
+    ENVIRONMENT "FLOCKXR_TAP_DUMP=$<TARGET_FILE:flockxr_dds_tap_dump>;FLOCKXR_DDS_DOMAIN=46;${FLOCKXR_DDS_TEST_ENV}")
+else()
+  message(STATUS "node or webxr/node_modules/@foxglove missing: the tapped-CDR decode test is not registered")
+endif()
 set(FLOCKXR_SCENARIOS ${PROJECT_SOURCE_DIR}/deploy/scenarios)
 add_test(NAME "dds: flockxr-server and flockxr-dronesim fly the team to the goal"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds/fleet_goal_test.sh $<TARGET_FILE:flockxr-server>

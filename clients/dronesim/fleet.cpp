@@ -2,6 +2,7 @@
 
 #include "dds/profile.hpp"
 #include "dds/px4_wire.hpp"
+#include "dds/take.hpp"
 
 #include <Eigen/Geometry>
 
@@ -15,25 +16,9 @@ namespace flockxr::dronesim {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-constexpr std::uint32_t kBatch = 16;
 /// Waitset attachments per drone: commands, and for px4 the heartbeat and VehicleCommand.
 constexpr dds_attach_t kPerDrone = 3;
 constexpr double kPx4StatusPeriodS = 0.2;  // PX4 v1.14's uXRCE-DDS rate limit for vehicle_status
-
-/// Takes every available sample of `reader` (loaned), calling f(sample) on the valid ones.
-template <typename F>
-void take_all(dds_entity_t reader, F&& f) {
-  void* samples[kBatch] = {};
-  dds_sample_info_t infos[kBatch];
-  for (;;) {
-    const dds_return_t n = dds_take(reader, samples, infos, kBatch, kBatch);
-    if (n <= 0) return;
-    for (dds_return_t k = 0; k < n; ++k)
-      if (infos[k].valid_data) f(samples[k]);
-    dds_return_loan(reader, samples, n);
-    if (n < static_cast<dds_return_t>(kBatch)) return;
-  }
-}
 
 double steady_s() { return std::chrono::duration<double>(Clock::now().time_since_epoch()).count(); }
 
@@ -112,7 +97,7 @@ Fleet::~Fleet() = default;
 void Fleet::take_commands(Drone& d, double now_s) {
   const bool px4 = d.link.profile == sim::LinkProfile::kPx4;
   const double wall = dds::wall_now_s();
-  take_all(d.cmd, [&](const void* sample) {
+  dds::take_all(d.cmd, [&](const void* sample) {
     drone::CommandResult c;
     double stamp_s = wall;
     if (px4) {
@@ -136,8 +121,8 @@ void Fleet::take_commands(Drone& d, double now_s) {
 }
 
 void Fleet::take_px4_inputs(Drone& d, double now_s) {
-  take_all(d.px4_heartbeat, [&](const void*) { d.px4.on_heartbeat(now_s); });
-  take_all(d.px4_command, [&](const void* sample) {
+  dds::take_all(d.px4_heartbeat, [&](const void*) { d.px4.on_heartbeat(now_s); });
+  dds::take_all(d.px4_command, [&](const void* sample) {
     const auto& m = *static_cast<const dds::px4::VehicleCommandMsg*>(sample);
     if (m.target_system != d.link.px4_system_id) return;  // for another vehicle
     const auto answer = d.px4.on_command(m.command, m.param1, m.param2, now_s);

@@ -13,7 +13,6 @@
 namespace flockxr::dds {
 namespace {
 
-constexpr std::uint32_t kBatch = 16;
 constexpr dds_attach_t kStop = -1;
 /// Waitset attachments per drone: odometry, cloud, PX4's acks, PX4's status.
 constexpr dds_attach_t kPerDrone = 4;
@@ -39,21 +38,6 @@ std::string px4_nav_state(std::uint8_t n) {
 }
 
 double steady_now_s() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
-
-/// Takes every available sample of `reader` (loaned), calling f(msg) on the valid ones.
-template <typename Msg, typename F>
-void take_all(dds_entity_t reader, F&& f) {
-  void* samples[kBatch] = {};
-  dds_sample_info_t infos[kBatch];
-  for (;;) {
-    const dds_return_t n = dds_take(reader, samples, infos, kBatch, kBatch);
-    if (n <= 0) return;
-    for (dds_return_t k = 0; k < n; ++k)
-      if (infos[k].valid_data) f(*static_cast<const Msg*>(samples[k]));
-    dds_return_loan(reader, samples, n);
-    if (n < static_cast<dds_return_t>(kBatch)) return;
-  }
-}
 
 }  // namespace
 
@@ -99,6 +83,15 @@ std::string DdsLink::add_drone(const sim::DroneSpawn& spawn, const std::function
   }
   for (dds_entity_t e : made)
     if (e < 0) return "drone '" + id + "': cannot create its DDS reader or writer: " + dds_strretcode(e);
+  d->odom_tap = TapEndpoint(id, link.odom_topic, px4 ? px4::odometry_type() : odometry_type());
+  d->cloud_tap = TapEndpoint(id, link.cloud_topic, cloud_type());
+  d->cmd_tap = TapEndpoint(id, link.cmd_topic, px4 ? px4::setpoint_type() : command_type());
+  if (px4) {
+    d->heartbeat_tap = TapEndpoint(id, link.px4_topic("in/offboard_control_mode"), px4::offboard_mode_type());
+    d->command_tap = TapEndpoint(id, link.px4_topic("in/vehicle_command"), px4::vehicle_command_type());
+    d->ack_tap = TapEndpoint(id, link.px4_topic("out/vehicle_command_ack"), px4::command_ack_type());
+    d->status_tap = TapEndpoint(id, link.px4_topic("out/vehicle_status"), px4::status_type());
+  }
   const auto base = kPerDrone * static_cast<dds_attach_t>(drones_.size());
   dds_waitset_attach(waitset_.get(), dds_create_readcondition(d->odom, DDS_ANY_STATE), base);
   dds_waitset_attach(waitset_.get(), dds_create_readcondition(d->cloud, DDS_ANY_STATE), base + 1);
@@ -109,19 +102,22 @@ std::string DdsLink::add_drone(const sim::DroneSpawn& spawn, const std::function
 
   CommandSink sink;
   if (px4) {
-    sink = [writer = d->cmd, heartbeat = d->px4_heartbeat, written = d->commands_written,
-            errors = d->command_errors](const sim::DroneCommand& c) {
+    sink = [writer = d->cmd, heartbeat = d->px4_heartbeat, written = d->commands_written, errors = d->command_errors,
+            tap = tap_, setpoint_tap = d->cmd_tap, heartbeat_tap = d->heartbeat_tap](const sim::DroneCommand& c) {
       const double now = wall_now_s();
       const auto setpoint = px4::message(drone::px4::to_setpoint(c), now);
       const auto mode = px4::offboard_heartbeat(now);
-      if (dds_write(heartbeat, &mode) == DDS_RETCODE_OK && dds_write(writer, &setpoint) == DDS_RETCODE_OK) ++*written;
+      if (write_tapped(heartbeat, &mode, heartbeat_tap, *tap) == DDS_RETCODE_OK &&
+          write_tapped(writer, &setpoint, setpoint_tap, *tap) == DDS_RETCODE_OK)
+        ++*written;
       else ++*errors;
     };
   } else {
     sink = [writer = d->cmd, out = std::make_shared<CommandOut>(id, link.odom_frame), mutex = std::make_shared<std::mutex>(),
-            written = d->commands_written, errors = d->command_errors](const sim::DroneCommand& c) {
+            written = d->commands_written, errors = d->command_errors, tap = tap_,
+            cmd_tap = d->cmd_tap](const sim::DroneCommand& c) {
       std::lock_guard<std::mutex> lock(*mutex);  // one message buffer per drone
-      if (dds_write(writer, &out->set(c, wall_now_s())) == DDS_RETCODE_OK) ++*written;
+      if (write_tapped(writer, &out->set(c, wall_now_s()), cmd_tap, *tap) == DDS_RETCODE_OK) ++*written;
       else ++*errors;
     };
   }
@@ -148,7 +144,7 @@ std::string DdsLink::px4_action(const std::string& id, Px4Action action) {
       m.param3 = 3.0f;
       break;
   }
-  if (const dds_return_t rc = dds_write(d.px4_command, &m); rc != DDS_RETCODE_OK)
+  if (const dds_return_t rc = write_tapped(d.px4_command, &m, d.command_tap, *tap_); rc != DDS_RETCODE_OK)
     return "drone '" + id + "': cannot write its VehicleCommand: " + dds_strretcode(rc);
   return "";
 }
@@ -176,12 +172,13 @@ void DdsLink::accept_odometry(std::size_t i, const drone::OdometryView& odom, do
 }
 
 void DdsLink::take_odometry(std::size_t i) {
-  take_all<OdometryMsg>(drones_[i]->odom, [&](const OdometryMsg& m) { accept_odometry(i, view(m), wall_now_s()); });
+  const Drone& d = *drones_[i];
+  take_tapped<OdometryMsg>(d.odom, d.odom_tap, *tap_, [&](const OdometryMsg& m) { accept_odometry(i, view(m), wall_now_s()); });
 }
 
 void DdsLink::take_px4_odometry(std::size_t i) {
   Drone& d = *drones_[i];
-  take_all<px4::OdometryMsg>(d.odom, [&](const px4::OdometryMsg& m) {
+  take_tapped<px4::OdometryMsg>(d.odom, d.odom_tap, *tap_, [&](const px4::OdometryMsg& m) {
     // PX4 stamps in its boot clock: the sample is stamped on arrival (the agent runs on the
     // drone's computer, a few ms away), so clouds pair with it by the wall clock.
     const double wall = wall_now_s();
@@ -200,10 +197,10 @@ void DdsLink::take_px4_reports(std::size_t i) {
     if (config_.verbose) std::printf("dds: drone '%s': %s\n", d.id.c_str(), text.c_str());
     if (px4_reports_) px4_reports_(d.id, text);
   };
-  take_all<px4::CommandAckMsg>(d.px4_ack, [&](const px4::CommandAckMsg& m) {
+  take_tapped<px4::CommandAckMsg>(d.px4_ack, d.ack_tap, *tap_, [&](const px4::CommandAckMsg& m) {
     report(std::string("PX4 ") + px4_result(m.result) + " " + px4_command_name(m.command));
   });
-  take_all<px4::StatusMsg>(d.px4_status, [&](const px4::StatusMsg& m) {
+  take_tapped<px4::StatusMsg>(d.px4_status, d.status_tap, *tap_, [&](const px4::StatusMsg& m) {
     if (m.arming_state == d.px4_arming && m.nav_state == d.px4_nav) return;
     d.px4_arming = m.arming_state;
     d.px4_nav = m.nav_state;
@@ -215,7 +212,7 @@ void DdsLink::take_px4_reports(std::size_t i) {
 void DdsLink::take_clouds(std::size_t i) {
   Drone& d = *drones_[i];
   std::vector<drone::PointFieldView> fields;
-  take_all<CloudMsg>(d.cloud, [&](const CloudMsg& m) {
+  take_tapped<CloudMsg>(d.cloud, d.cloud_tap, *tap_, [&](const CloudMsg& m) {
     auto got = d.inbox.on_cloud(view(m, fields), seconds(m.header.stamp), frame_id(m));
     if (!got) return;
     caf::anon_send(d.actor, actors::cloud_atom::value,

@@ -1,7 +1,9 @@
 #pragma once
 
 #include "drone/core/drone_inbox.hpp"
+#include "dds/link_sample.hpp"
 #include "dds/participant.hpp"
+#include "dds/sample_tap.hpp"
 #include "sim/scenario/scenario.hpp"
 
 #include <caf/all.hpp>
@@ -47,7 +49,7 @@ enum class Px4Action { kArm, kDisarm, kOffboard, kHold };
 /// (frames, ranges; PX4's NED/FRD converted to ENU/FLU first) and hands the result to the
 /// drone's actor with anon_send ((odom, DroneState, stamp), (cloud, Cloud, Isometry3d),
 /// (lost)); it never waits on an actor. A drone silent for limits.lost_after_s is reported
-/// lost; its next valid odometry rejoins it.
+/// lost; its next valid odometry rejoins it. on_sample() taps every sample it takes or writes.
 class DdsLink {
  public:
   static std::variant<std::unique_ptr<DdsLink>, std::string> open(const DdsLinkConfig& config);
@@ -64,6 +66,24 @@ class DdsLink {
   /// Sends `action` to the px4 drone `id` (VehicleCommand); "" or why not (unknown drone, not
   /// px4, write failed). Safe from any thread.
   std::string px4_action(const std::string& id, Px4Action action);
+
+  /// Shows `tap` every sample the link takes from DDS (odometry, clouds, PX4's status and
+  /// acks) and every sample it writes (commands; px4: set-points, heartbeats, VehicleCommands)
+  /// as its CDR bytes (LinkSample). Received samples are shown as Cyclone received them (after
+  /// its own check on arrival: a sample that is not valid CDR of the type never reaches the
+  /// link; one from a big-endian writer comes byte-swapped to little endian, header 00 01),
+  /// before and whatever the link's validation makes of them: a refused sample (NaN, sizes,
+  /// frames, too many points) is recorded too and counted as refused as before. Written
+  /// samples are shown once dds_write succeeded (a failed write is only counted).
+  /// The tap runs on the link's thread (received samples) and on whichever thread calls a
+  /// CommandSink or px4_action() (written ones), concurrently: it must be thread-safe and
+  /// cheap (it delays the link's thread and the drone actors' writes). Set it before start()
+  /// to see every sample; setting it is safe at any time (an empty one turns tapping off).
+  /// Without a tap nothing extra is done: readers take on Cyclone's loan (dds_take) and
+  /// writers dds_write, as without this call. With one, readers take the serialized samples
+  /// (dds_takecdr: one copy of the bytes, the one deserialization dds_take does) and each
+  /// written sample is serialized a second time for the tap (serialize_cdr).
+  void on_sample(SampleTap tap) { tap_->set(std::move(tap)); }
 
   /// Starts the link's thread.
   void start();
@@ -92,6 +112,8 @@ class DdsLink {
     caf::actor actor;
     dds_entity_t odom = 0, cloud = 0, cmd = 0;
     dds_entity_t px4_heartbeat = 0, px4_command = 0, px4_ack = 0, px4_status = 0;  ///< px4 only
+    /// The readers and writers as the tap names their samples (same order as the handles).
+    TapEndpoint odom_tap, cloud_tap, cmd_tap, heartbeat_tap, command_tap, ack_tap, status_tap;
     std::uint8_t px4_arming = 0, px4_nav = 0;  ///< the last VehicleStatus seen (0: none)
     drone::DroneInbox inbox;
     std::shared_ptr<std::atomic<std::uint64_t>> commands_written, command_errors;
@@ -104,6 +126,8 @@ class DdsLink {
   dds_entity_t guard_ = 0;
   std::vector<std::unique_ptr<Drone>> drones_;
   Px4ReportSink px4_reports_;
+  /// on_sample's tap, shared with the command sinks (which may outlive the link).
+  std::shared_ptr<TapSlot> tap_ = std::make_shared<TapSlot>();
   /// Age of accepted odometry at arrival (wall clocks), 0.05 ms bins up to 200 ms.
   static constexpr double kAgeBinMs = 0.05;
   std::array<std::uint64_t, 4000> odometry_age_{};

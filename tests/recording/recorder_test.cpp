@@ -150,7 +150,7 @@ TEST_CASE("a directory that cannot be made refuses the recording with the reason
   CHECK(started.error().reason.find("a-file") != std::string::npos);
 }
 
-TEST_CASE("a seek rebuilds the map from the last snapshot and the deltas after it; playback hands out the chain") {
+TEST_CASE("a seek rebuilds the map from the last snapshot and the deltas after it, and playback hands out the chain") {
   TempDir dir;
   recording::RecordingConfig config;
   config.directory = dir.path.string();

@@ -28,6 +28,21 @@ doctest_discover_tests(flockxr_sim_tests TEST_PREFIX "sim: ")
 add_test(NAME "experiment: the paper's experiment writes its table and plots and repeats bit for bit"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/experiment/experiment_test.sh $<TARGET_FILE:flockxr-experiment>)
 
+# Table II from a recording (flockxr-experiment --from-recording): the sample selection, and the
+# analysis of small recordings written with the MCAP writer (what it writes, what it refuses).
+add_executable(flockxr_experiment_recording_tests experiment/sample_selection_test.cpp
+  experiment/from_recording_analysis_test.cpp)
+target_link_libraries(flockxr_experiment_recording_tests PRIVATE flockxr_experiment_recording flockxr_run_recorder
+  flockxr::recording flockxr_doctest_main flockxr::options)
+doctest_discover_tests(flockxr_experiment_recording_tests TEST_PREFIX "experiment: ")
+# A scripted session recorded by flockxr-server --record: the table from the recording equals
+# the client's --metrics of the same run (about 40 s).
+add_test(NAME "experiment: Table II from a session's recording equals the client's --metrics of the same run"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/experiment/from_recording_test.sh $<TARGET_FILE:flockxr-server>
+                 $<TARGET_FILE:flockxr-client> $<TARGET_FILE:flockxr-experiment> ${PROJECT_SOURCE_DIR}/deploy/scenarios/paper.yaml)
+set_tests_properties("experiment: Table II from a session's recording equals the client's --metrics of the same run"
+                     PROPERTIES TIMEOUT 180)
+
 add_executable(flockxr_session_tests session/control_lease_test.cpp session/admission_test.cpp session/display_name_test.cpp)
 target_link_libraries(flockxr_session_tests PRIVATE flockxr::session flockxr_doctest_main flockxr::options)
 doctest_discover_tests(flockxr_session_tests TEST_PREFIX "session: ")

@@ -1,4 +1,5 @@
 // flockxr-experiment: the paper's experiment (Section IV, Table II, Fig. 4) in simulation.
+#include "from_recording.hpp"
 #include "metrics.hpp"
 #include "mission.hpp"
 #include "report.hpp"
@@ -20,11 +21,45 @@ int main(int argc, char** argv) {
   std::string out_dir, scenario_path = FLOCKXR_DEFAULT_SCENARIO;
   int seeds = 1;
   bool trace = false;
+  std::string recording_path;
   app.add_option("--out", out_dir, "Directory for table.csv, table.md, runs.csv and the SVG plots")->required();
-  app.add_option("--scenario", scenario_path, "Scenario file (YAML)")->capture_default_str();
-  app.add_option("--seeds", seeds, "Runs per condition, one per sensor-noise seed")->check(CLI::Range(1, 1000));
+  auto* scenario_option = app.add_option("--scenario", scenario_path,
+                                         "Scenario file (YAML); with --from-recording only for a recording without its scenario")
+                              ->capture_default_str();
+  auto* seeds_option =
+      app.add_option("--seeds", seeds, "Runs per condition, one per sensor-noise seed")->check(CLI::Range(1, 1000));
   app.add_flag("--trace", trace, "Also write DIR/trace_<condition>_<seed>.csv with every sample of every run");
+  app.add_option("--from-recording", recording_path,
+                 "Instead of simulating: Table II of a recorded session (flockxr-server --record), as flockxr-client "
+                 "--metrics measures it, into DIR/table.csv, with DIR/trace.csv and the Fig. 4 plots of the run")
+      ->excludes(seeds_option);
   CLI11_PARSE(app, argc, argv);
+
+  if (!recording_path.empty()) {
+    experiment::FromRecordingOptions options{recording_path, out_dir, std::nullopt};
+    if (scenario_option->count() > 0) options.scenario_path = scenario_path;
+    const auto report = experiment::analyse_recording(options);
+    if (!report) {
+      std::cerr << "flockxr-experiment: " << report.error().reason << "\n";
+      return 2;
+    }
+    const auto& r = *report;
+    const auto& m = r.metrics;
+    if (r.scenario_path_ignored)
+      std::printf("--scenario ignored: the recording carries the scenario the session ran\n");
+    std::printf("recording %s: %zu team states, %zu while control was held (until the goal), %zu samples; scenario from %s "
+                "(%s)\n",
+                recording_path.c_str(), r.team_states, r.held_team_states, r.samples, r.scenario_source.c_str(),
+                experiment::to_string(r.condition));
+    std::printf("metrics: %zu samples, distance %.2f m, time %.1f s, min obstacle %.2f m, min inter-agent %.2f m, "
+                "mean |F_usr| %.2f N, %s\n",
+                r.samples, m.distance_traveled_m, m.time_to_goal_s, m.min_obstacle_distance_m, m.min_inter_agent_distance_m,
+                m.mean_user_force_n, r.reached_goal ? "reached the goal" : "did NOT reach the goal");
+    std::printf("wrote");
+    for (const auto& f : r.files) std::printf(" %s/%s", out_dir.c_str(), f.c_str());
+    std::printf("\n");
+    return 0;
+  }
 
   const auto loaded = sim::load_scenario(scenario_path);
   if (!loaded.scenario) {

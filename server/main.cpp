@@ -2,6 +2,7 @@
 // link, served over HTTP + WebSocket.
 #include "config/server_config.hpp"
 #include "dds/dds_link.hpp"
+#include "dds/ros2_definitions.hpp"
 #include "drone/remote_drone_actor.hpp"
 #include "config/scenario_text.hpp"
 #include "embedded/embedded_session.hpp"
@@ -253,7 +254,23 @@ int main(int argc, char** argv) {
     stop_all();
     return 1;
   }
-  if (link) link->start();
+  if (link) {
+    // The drones' samples of recorded sessions, as CDR with their ROS 2 definitions (as rosbag2 keeps them).
+    std::map<std::string, std::shared_ptr<recording::SessionRecorder>> recorder_of_drone;
+    for (const auto& entry : config.sessions)
+      if (const auto r = recorder_of.find(entry.session.name); r != recorder_of.end() && r->second)
+        for (const auto& d : entry.scenario.drones)
+          if (d.link == sim::DroneLink::kDds) recorder_of_drone[d.id] = r->second;
+    if (!recorder_of_drone.empty())
+      link->on_sample([recorder_of_drone](const dds::LinkSample& sample) {
+        const auto r = recorder_of_drone.find(sample.drone_id);
+        if (r == recorder_of_drone.end()) return;
+        const auto definition = dds::ros2msg_definition(sample.type);
+        r->second->link_sample(sample.topic, sample.type, definition ? std::string(*definition) : std::string(),
+                               sample.unix_ns, sample.cdr);
+      });
+    link->start();
+  }
 
   server::WsServer web(system, by_name, config.net);
   const auto started = web.start();

@@ -3,7 +3,9 @@
 // flatc generates from schema/flockxr.fbs (compiled here to CommonJS), as an outside tool
 // would: nothing of the project's C++ is used.
 //   node recording_reference_test.mjs --file F.mcap --schema schema/flockxr.fbs --flatc flatc
-//        [--torn TORN.mcap] [--expect-commands]
+//        [--torn TORN.mcap] [--expect-commands] [--expect-cdr /drone0/odom,/drone0/cloud,...]
+// With --expect-cdr, those topics' CDR is decoded with @foxglove/rosmsg2-serialization from the
+// ros2msg definitions the file itself holds.
 import { execFileSync } from 'node:child_process';
 import { mkdirSync, mkdtempSync, readFileSync, rmSync, symlinkSync, writeFileSync } from 'node:fs';
 import { open } from 'node:fs/promises';
@@ -30,6 +32,8 @@ const webRequire = createRequire(join(here, '../../webxr/package.json'));
 const { McapIndexedReader, McapStreamReader } = webRequire('@mcap/core');
 const { FileHandleReadable } = webRequire('@mcap/nodejs');
 const { loadDecompressHandlers } = webRequire('@mcap/support');
+const { parse: parseMsg } = webRequire('@foxglove/rosmsg');
+const { MessageReader } = webRequire('@foxglove/rosmsg2-serialization');
 const gen = mkdtempSync(join(tmpdir(), 'flockxr-fbs-'));
 execFileSync(args.flatc, ['--ts', '-o', join(gen, 'ts'), args.schema]);
 writeFileSync(join(gen, 'package.json'), '{"type": "commonjs"}');
@@ -111,6 +115,31 @@ check(countsMatch, 'counts per channel equal the statistics');
 check((counts.get(byTopic.get('/flockxr/team_state').id) ?? 0n) > 50n, `team states: ${counts.get(byTopic.get('/flockxr/team_state').id)}`);
 check((counts.get(byTopic.get('/flockxr/map/snapshot').id) ?? 0n) >= 1n, 'at least one map snapshot');
 if (args['expect-commands']) check(commands > 10 && acceptedTargets > 10, `commands: ${commands}, accepted user targets: ${acceptedTargets}`);
+
+// The drones' DDS samples: CDR decoded from the file's own ROS 2 definitions, as Foxglove does.
+if (args['expect-cdr']) {
+  for (const topic of args['expect-cdr'].split(',')) {
+    const channel = byTopic.get(topic);
+    const schema = channel && reader.schemasById.get(channel.schemaId);
+    check(channel?.messageEncoding === 'cdr' && schema?.encoding === 'ros2msg', `channel ${topic}: cdr, schema ${schema?.name} (ros2msg)`);
+    if (!schema) continue;
+    const messageReader = new MessageReader(parseMsg(new TextDecoder().decode(schema.data), { ros2: true }));
+    let decoded = 0, bad = 0;
+    for await (const m of reader.readMessages({ topics: [topic] })) {
+      try {
+        const v = messageReader.readMessage(m.data);
+        const ok = schema.name === 'nav_msgs/msg/Odometry' ? Number.isFinite(v.pose.pose.position.x) && v.header.frame_id.length > 0
+          : schema.name === 'sensor_msgs/msg/PointCloud2' ? v.fields.length >= 3 && v.data.length === v.row_step * v.height
+          : schema.name === 'trajectory_msgs/msg/MultiDOFJointTrajectory' ? v.points.length > 0 && Number.isFinite(v.points[0].transforms[0].translation.x)
+          : true;
+        if (ok) decoded++; else bad++;
+      } catch {
+        bad++;
+      }
+    }
+    check(decoded > 5 && bad === 0, `${topic} (${schema.name}): ${decoded} samples decoded, ${bad} not`);
+  }
+}
 
 // Metadata and the scenario.
 const metadata = [];

@@ -60,3 +60,9 @@ sessions:                 # one entry per session; each has its own team, map, p
     geofence:             # markers and goals outside are refused (OutOfGeofence) [m]
       min: [-3.0, -5.0, 0.2]
       max: [10.0, 5.0, 3.0]
+    record:               # record every run of this session (MCAP; `--record DIR` turns it on for all)
+      enabled: false      # true: one file per run, <directory>/<session>_<UTC start>.mcap
+      directory: recordings   # relative to this file
+      max_size_mb: 4096   # the recording stops (file complete, session going on) at this size [MiB]
+      compression: zstd   # zstd, lz4 or none (chunks of at most 1 s: what a kill -9 can lose)
+      snapshot_period_s: 10   # a map snapshot this often [s]: a replay's seek starts from the last one

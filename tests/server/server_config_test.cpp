@@ -103,3 +103,34 @@ TEST_CASE("the transport's deadlines, caps and allowed origins come from limits 
   CHECK(r.error.find("limits.hello_timeout_s: must be > 0") != std::string::npos);
   std::filesystem::remove(config_file());
 }
+
+TEST_CASE("a session's record section turns recording on, relative to the file, and bad values name the key") {
+  auto r = server::load_server_config(write_config(
+      "sessions: [{name: lab, scenario: PAPER, record: {directory: recs, max_size_mb: 64, compression: lz4, snapshot_period_s: 5}}]\n"));
+  REQUIRE_MESSAGE(r.config.has_value(), r.error);
+  const auto& rec = r.config->sessions[0].record;
+  CHECK(rec.enabled);
+  CHECK(rec.directory == (config_file().parent_path() / "recs").lexically_normal().string());
+  CHECK(rec.max_bytes == 64ull << 20);
+  CHECK(rec.compression == recording::ChunkCompression::kLz4);
+  CHECK(rec.snapshot_period_s == 5.0);
+  const auto settings = server::recorded_settings(*r.config, r.config->sessions[0]);
+  CHECK(settings.at("record.compression") == "lz4");
+  CHECK(settings.at("session.name") == "lab");
+
+  r = server::load_server_config(write_config("sessions: [{name: lab, scenario: PAPER, record: {compression: gzip}}]\n"));
+  CHECK(r.error.find("sessions[0].record.compression: expected zstd, lz4 or none") != std::string::npos);
+  r = server::load_server_config(write_config("sessions: [{name: lab, scenario: PAPER, record: {max_size_mb: 0}}]\n"));
+  CHECK(r.error.find("record.max_size_mb") != std::string::npos);
+  r = server::load_server_config(write_config("sessions: [{name: lab, scenario: PAPER, record: {enabled: false}}]\n"));
+  REQUIRE_MESSAGE(r.config.has_value(), r.error);
+  CHECK_FALSE(r.config->sessions[0].record.enabled);
+
+  // Tokens never reach a recording: a set token shows as "token set".
+  r = server::load_server_config(write_config("sessions: [{name: lab, scenario: PAPER, tokens: {operator: s3cr3t}}]\n"));
+  REQUIRE_MESSAGE(r.config.has_value(), r.error);
+  for (const auto& [key, value] : server::recorded_settings(*r.config, r.config->sessions[0]))
+    CHECK_MESSAGE(value.find("s3cr3t") == std::string::npos, key);
+  CHECK(server::recorded_settings(*r.config, r.config->sessions[0]).at("session.roles.operator") == "token set");
+  std::filesystem::remove(config_file());
+}

@@ -1,15 +1,23 @@
 /// The FlockXR browser client: composes the connection, my control session, the scene layers,
-/// the desktop and immersive inputs and the HUD. URL parameters: session, role
-/// (operator|spectator|admin), token, name, ws (the WebSocket URL), align (T_V^I:
+/// the desktop and immersive inputs and the HUD. URL parameters (checked
+/// in url-params.ts before anything joins; the page says what is wrong and does not join):
+/// session, role (operator|spectator|admin), token, name, ws (the WebSocket URL), align (T_V^I:
 /// tx,ty,tz,yawDeg,scale), antialias (0: off, for software rendering), bench (a synthetic load
 /// for the frame-time benchmark, no server).
 import * as THREE from 'three';
 import { VRButton } from 'three/addons/webxr/VRButton.js';
 import { DesktopInput } from './input/desktop-input';
 import { XrInput } from './input/xr-input';
-import { Connection, type ConnectionState } from './net/connection';
-import { Role, encodeDroneAction, encodeMemberPose, type ServerEvent, type Vec } from './protocol/wire';
-import { identityAlignment, inFrontOf, parseAlignment } from './scene/alignment';
+import { Connection, type ConnectionState, type Refusal } from './net/connection';
+import {
+  ErrorCode,
+  Role,
+  encodeDroneAction,
+  encodeMemberPose,
+  type ServerEvent,
+  type Vec,
+} from './protocol/wire';
+import { identityAlignment, inFrontOf } from './scene/alignment';
 import { DroneModels } from './scene/drone-models';
 import { Markers } from './scene/markers';
 import { Stage } from './scene/stage';
@@ -19,21 +27,16 @@ import { ControlSession } from './session/control';
 import { DronePanel } from './ui/drone-panel';
 import { FrameStats } from './ui/frame-stats';
 import { Hud } from './ui/hud';
+import { ProblemPanel, type ProblemItem } from './ui/problems';
 import { XrPanel } from './ui/xr-panel';
+import { checkSession, parsePageParams, ROLES, withParam, type ParamProblem } from './url-params';
 import { installTestHooks } from './test-hooks';
 import { loadSyntheticScene } from './bench/synthetic-scene';
 
-const params = new URLSearchParams(location.search);
-const roles: Record<string, Role> = { operator: Role.Operator, spectator: Role.Spectator, admin: Role.Admin };
-const roleParam = params.get('role') ?? 'operator';
-const role = roles[roleParam] ?? Role.Spectator;
-const name = params.get('name') ?? `${roleParam}-${Math.floor(Math.random() * 1000)}`;
-const wsUrl = params.get('ws') ?? `${location.protocol === 'https:' ? 'wss' : 'ws'}://${location.host}/ws`;
-const bench = params.has('bench');
-
-const { alignment, error: alignError } = parseAlignment(params.get('align'), identityAlignment());
-const antialias = params.get('antialias') !== '0';
-const stage = new Stage(document.getElementById('app')!, alignment, antialias);
+const { params: page, problems: paramProblems } = parsePageParams(location.search, location);
+const { role, roleName: roleParam, name, wsUrl } = page;
+const alignment = page.alignment ?? identityAlignment();
+const stage = new Stage(document.getElementById('app')!, alignment, page.antialias);
 const voxels = new VoxelLayer();
 const drones = new DroneModels();
 const overlays = new TeamOverlays();
@@ -45,6 +48,10 @@ let teamUpdates = 0;
 let membersSeen = 0;
 let lastError: ServerEvent | null = null;
 let connectionState: ConnectionState = 'connecting';
+/** The session joined (or asked for), once known. */
+let sessionName: string | null = page.session;
+/** Why the server refused the hello, if it did. */
+let refusal: Refusal | null = null;
 
 let connection: Connection | null = null;
 const send = (frame: Uint8Array): boolean => connection?.send(frame) ?? false;
@@ -59,16 +66,17 @@ const session: ControlSession = new ControlSession(role, send, () => hud.control
 const note = (text: string): void => hud.note(text);
 const autopilot = new DronePanel((droneId, action) => send(encodeDroneAction(droneId, action)), note);
 const desktop = new DesktopInput(stage, session, { handle: markers.mine, barycenter: () => barycenter, note });
+const problems = new ProblemPanel();
 const xrPanel = new XrPanel();
 const xr = new XrInput(stage, session, markers.mine, note, xrPanel, (button) => {
   if (session.takeoverRequester === null || !session.iHold) return;
   if (button === 'primary') session.grant();
   else session.deny();
 });
-if (alignError) note(alignError);
+hud.askedRole = role;
 // In the headset, without an `align` parameter, the team starts 1.5 m in front of the viewer;
 // the desktop view keeps frame I as it is.
-if (!params.get('align')) {
+if (page.alignment === null) {
   stage.renderer.xr.addEventListener('sessionstart', () => stage.setAlignment(inFrontOf(barycenter)));
   stage.renderer.xr.addEventListener('sessionend', () => stage.setAlignment(alignment));
 }
@@ -76,8 +84,11 @@ if (!params.get('align')) {
 function onEvent(event: ServerEvent): void {
   switch (event.kind) {
     case 'welcome':
+      sessionName = event.session;
       session.welcome(event.memberId, event.role);
       autopilot.setAdmin(event.role === Role.Admin);
+      // Never silently as something else: the HUD's role line says it too.
+      if (event.role !== role) note(`The server made you ${roleWord(event.role)}, not ${roleParam}.`);
       break;
     case 'team':
       teamUpdates++;
@@ -118,17 +129,91 @@ function onEvent(event: ServerEvent): void {
   }
 }
 
-async function defaultSession(): Promise<string> {
-  const named = params.get('session');
-  if (named) return named;
+const roleWord = (r: Role): string => Object.keys(ROLES).find((k) => ROLES[k] === r) ?? `role ${r}`;
+
+/** The sessions of the server the page joins (GET /api/sessions); null when that server is not
+ * this page's (another origin's list is not ours to fetch) or did not answer with a list. */
+async function listSessions(): Promise<string[] | null> {
+  if (page.wsGiven && new URL(wsUrl).host !== location.host) return null;
   try {
     const response = await fetch('/api/sessions');
-    const list = (await response.json()) as { sessions: string[] };
-    if (list.sessions.length > 0) return list.sessions[0];
+    if (!response.ok) throw new Error(`HTTP ${response.status}`);
+    const list = (await response.json()) as { sessions?: unknown };
+    if (!Array.isArray(list.sessions) || !list.sessions.every((s) => typeof s === 'string')) throw new Error('no list of sessions');
+    return list.sessions as string[];
   } catch (err) {
-    console.warn(`flockxr: /api/sessions: ${(err as Error).message}; joining 'paper'`);
+    console.warn(`flockxr: /api/sessions: ${(err as Error).message}`);
+    return null;
   }
-  return 'paper';
+}
+
+/** Links that fix a parameter: its suggested values, else the page without it. */
+function fixLinks(param: string, suggestions: string[]): ProblemItem['links'] {
+  if (suggestions.length > 0) return suggestions.map((value) => ({ label: `${param}=${value}`, href: withParam(location.href, param, value) }));
+  return [{ label: `without ${param}`, href: withParam(location.href, param, null) }];
+}
+
+/** The URL cannot join as given: the panel says what and why, and nothing connects. */
+function refuseParams(list: ParamProblem[]): void {
+  problems.show(
+    list.length === 1 ? 'This link cannot join: one parameter to fix' : `This link cannot join: ${list.length} parameters to fix`,
+    list.map((p) => ({ text: p.text, valid: p.valid, links: p.param ? fixLinks(p.param, p.suggestions) : [] })),
+  );
+  connectionState = 'closed';
+  hud.stopped('Not joined: fix the link (see the middle of the page)');
+}
+
+/** The server refused the hello: its reason, prominently, with what would work instead. */
+async function showRefusal(r: Refusal): Promise<void> {
+  refusal = r;
+  const item: ProblemItem = { text: `${r.codeName}: ${r.reason}`, valid: '', links: [] };
+  const otherRoles = Object.keys(ROLES).filter((k) => k !== roleParam);
+  if (r.code === ErrorCode.VersionMismatch) {
+    item.valid = 'the page and the server must speak the same protocol version: reload the page to get the server\'s own client';
+  } else if (/no session named/.test(r.reason)) {
+    const sessions = await listSessions();
+    item.valid = sessions === null ? 'a session of that server' : sessions.length === 0 ? 'that server has no session' : `a session of this server: ${sessions.join(', ')}`;
+    item.links = fixLinks('session', sessions ?? []);
+  } else if (/token/.test(r.reason)) {
+    item.valid = `the ${roleParam} role's token in the link (&token=…; the session's host knows it), or a role the session opens without one`;
+    item.links = fixLinks('role', otherRoles);
+  } else if (/closed/.test(r.reason)) {
+    item.valid = 'a role this session opens';
+    item.links = fixLinks('role', otherRoles);
+  }
+  problems.show(`The server refused to let this page join session "${sessionName ?? '?'}" as ${roleParam}`, [item]);
+}
+
+/** Joins the session: the URL's (checked against the server's list), else the server's first. */
+async function join(): Promise<void> {
+  const sessions = await listSessions();
+  let chosen = page.session;
+  if (chosen !== null && sessions !== null) {
+    const problem = checkSession(chosen, sessions);
+    if (problem) return refuseParams([problem]);
+  }
+  if (chosen === null) {
+    if (sessions !== null && sessions.length === 0)
+      return refuseParams([{ param: '', text: 'this server has no session to join', valid: 'a server with a session (its configuration\'s sessions:)', suggestions: [] }]);
+    chosen = sessions?.[0] ?? 'paper';
+    if (sessions === null) console.warn(`flockxr: no session list from the server; joining '${chosen}'`);
+  }
+  sessionName = chosen;
+  connection = new Connection(
+    { url: wsUrl, session: chosen, role, token: page.token, name },
+    {
+      onEvent,
+      onState: (state, reason) => {
+        connectionState = state;
+        if (state !== 'open') session.disconnected();
+        hud.connection(state, reason);
+      },
+      onLatency: (rtt) => hud.latencyMs(rtt),
+      onRefused: (r) => void showRefusal(r),
+    },
+  );
+  connection.start();
+  window.setInterval(sendMemberPose, 100);
 }
 
 async function describeXr(): Promise<void> {
@@ -166,13 +251,15 @@ function sendMemberPose(): void {
     lastPose.q.angleTo(q) > 0.017 ||
     lastPose.marker !== marker ||
     now - lastPose.atMs >= 1000;
-  if (!changed) return;
+  // Only once joined: the server refuses it before the Welcome.
+  if (!changed || !connection?.joined) return;
   if (send(encodeMemberPose({ position, orientation: { x: q.x, y: q.y, z: q.z, w: q.w } }, session.marker)))
     lastPose = { p: position, q, marker, atMs: now };
 }
 
 /// What the headset's panel says (the page HUD's essentials).
 function xrPanelLines(): string[] {
+  if (refusal) return ['FlockXR', `!refused: ${refusal.codeName}`, refusal.reason.slice(0, 40)];
   const holder = session.holder === null ? 'nobody' : session.iHold ? 'you' : session.holderName || `member ${session.holder}`;
   const lines = [`FlockXR · ${name} (${roleParam})`, `control: ${holder}`];
   if (session.iHold && session.takeoverRequester !== null)
@@ -193,6 +280,7 @@ stage.renderer.setAnimationLoop((timeMs: number) => {
   }
   else desktop.update();
   markers.place(session.marker, barycenter);
+  markers.animate(timeMs);
   overlays.migrationPoint.rotation.z += 0.02;
   stage.renderer.render(stage.scene, stage.camera);
 });
@@ -210,6 +298,15 @@ if (__FLOCKXR_TEST_BUILD__) {
       connection: connectionState,
       memberId: session.memberId === null ? null : Number(session.memberId),
       role: roleParam,
+      joinedRole: session.memberId === null ? null : roleWord(session.role),
+      session: sessionName,
+      problems: [...problems.shown],
+      problemsShown: problems.visible,
+      refusal: refusal ? `${refusal.codeName}: ${refusal.reason}` : null,
+      takeShown: document.getElementById('btn-take')!.offsetParent !== null,
+      goalShown: document.getElementById('btn-goal')!.offsetParent !== null,
+      hudTitle: document.getElementById('hud-title')!.textContent,
+      banner: document.getElementById('banner')!.hidden ? null : document.getElementById('banner')!.textContent,
       holder: session.holder === null ? null : Number(session.holder),
       iHold: session.iHold,
       epoch: Number(session.epoch),
@@ -241,28 +338,13 @@ if (__FLOCKXR_TEST_BUILD__) {
   });
 }
 
-if (bench) {
-  const counts = params.get('bench')!.split(',').map(Number);
-  const count = (i: number, fallback: number): number => (Number.isFinite(counts[i]) && counts[i] >= 0 ? counts[i] : fallback);
-  loadSyntheticScene(voxels, drones, overlays, count(0, 50000), count(1, 10));
+if (paramProblems.length > 0) {
+  refuseParams(paramProblems);
+} else if (page.bench) {
+  loadSyntheticScene(voxels, drones, overlays, page.bench[0], page.bench[1]);
   connectionState = 'closed';
   hud.connection('closed', 'benchmark mode: synthetic scene, no server');
 } else {
   void describeXr();
-  void defaultSession().then((sessionName) => {
-    connection = new Connection(
-      { url: wsUrl, session: sessionName, role, token: params.get('token') ?? '', name },
-      {
-        onEvent,
-        onState: (state, reason) => {
-          connectionState = state;
-          if (state !== 'open') session.disconnected();
-          hud.connection(state, reason);
-        },
-        onLatency: (rtt) => hud.latencyMs(rtt),
-      },
-    );
-    connection.start();
-    window.setInterval(sendMemberPose, 100);
-  });
+  void join();
 }

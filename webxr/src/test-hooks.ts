@@ -1,9 +1,11 @@
 /// What the browser tests and the benchmark read and drive: `window.__flockxr`. A scene
-/// summary, screen positions of scene objects (for real mouse drags), the marker's position in
-/// the XR reference space (for an emulated controller), and the frame-time statistics.
+/// summary, screen
+/// positions of scene objects (for real mouse drags), the marker's position in the XR reference
+/// space (for an emulated controller), the scene's colours, and the frame-time statistics.
 import * as THREE from 'three';
 import { decodeServerFrame } from './protocol/wire';
-import type { Markers } from './scene/markers';
+import { heightColor } from './scene/height-colors';
+import { MARKER_COLOR, type Markers } from './scene/markers';
 import type { Stage } from './scene/stage';
 import type { TeamOverlays } from './scene/team-overlays';
 import type { ControlSession } from './session/control';
@@ -44,6 +46,17 @@ export function installTestHooks(s: TestHookSources): void {
     decodeFrame: (bytes: number[]) => {
       const d = decodeServerFrame(new Uint8Array(bytes));
       return d.ok ? { ok: true, kind: d.event.kind } : { ok: false, reason: d.reason };
+    },
+    /// The voxels' colours (sRGB hex) at heights zs [m] in the page's colour band (0 to 3 m), and my marker's.
+    heightColors: (zs: number[]) => zs.map((z) => `#${heightColor(z, 0, 3, new THREE.Color()).getHexString()}`),
+    markerColor: () => `#${new THREE.Color(MARKER_COLOR).getHexString()}`,
+    /// My marker's radius on screen [px] (from its centre to its top, projected).
+    markerScreenRadius: () => {
+      const centre = s.markers.mine.getWorldPosition(new THREE.Vector3());
+      const top = s.markers.mine.localToWorld(new THREE.Vector3(0, 0, (s.markers.mine.geometry as THREE.SphereGeometry).parameters.radius));
+      const a = screenOfWorld(centre.clone());
+      const b = screenOfWorld(top);
+      return Math.hypot(a.x - b.x, a.y - b.y);
     },
     take: () => s.session.take(),
     release: () => s.session.release(),

@@ -1,10 +1,23 @@
 /// The WebSocket to the server's /ws: joins with a Hello on every (re)connect, pings once a
 /// second for the round-trip latency, reconnects with a capped exponential backoff when the
 /// server goes away, and hands every decoded frame to `onEvent`. Bad frames are logged and
-/// skipped, never thrown.
-import { decodeServerFrame, encodeHello, encodePing, Role, type ServerEvent } from '../protocol/wire';
+/// skipped, never thrown. An Error before the Welcome is the server refusing the hello (no
+/// session of that name, a wrong token, a closed role, another protocol version): the
+/// connection stops there ('refused', no retry: the same hello would be refused again) and
+/// hands the reason to `onRefused`.
+import { decodeServerFrame, encodeHello, encodePing, ErrorCode, Role, type ServerEvent } from '../protocol/wire';
 
-export type ConnectionState = 'connecting' | 'open' | 'reconnecting' | 'closed';
+/** 'open': the socket is up (joined once the Welcome came); 'refused': the server refused the
+ * hello, and the connection has stopped. */
+export type ConnectionState = 'connecting' | 'open' | 'reconnecting' | 'closed' | 'refused';
+
+/** Why the server refused the hello: its Error's code and reason (or the client's own reason
+ * for a Welcome in another protocol version). */
+export interface Refusal {
+  code: ErrorCode;
+  codeName: string;
+  reason: string;
+}
 
 export interface JoinRequest {
   url: string;
@@ -19,6 +32,8 @@ export interface ConnectionListener {
   onState(state: ConnectionState, reason: string): void;
   /// Round trip of the last ping [ms].
   onLatency(rttMs: number): void;
+  /** The server refused the hello; the connection has stopped. */
+  onRefused(refusal: Refusal): void;
 }
 
 const PING_PERIOD_MS = 1000;
@@ -32,6 +47,7 @@ export class Connection {
   private backoffMs = BACKOFF_MIN_MS;
   private nonce = 0n;
   private stopped = false;
+  private welcomed = false;
   /// Frames refused by the decoder since the start (for the HUD and the tests).
   badFrames = 0;
   state: ConnectionState = 'connecting';
@@ -54,6 +70,11 @@ export class Connection {
     this.setState('closed', 'stopped');
   }
 
+  /** True once the server welcomed this socket's hello (false again on a reconnect). */
+  get joined(): boolean {
+    return this.welcomed;
+  }
+
   /// Sends one frame if connected; returns false (and the caller keeps its state) otherwise.
   send(frame: Uint8Array): boolean {
     if (!this.socket || this.socket.readyState !== WebSocket.OPEN) return false;
@@ -71,6 +92,7 @@ export class Connection {
     }
     socket.binaryType = 'arraybuffer';
     this.socket = socket;
+    this.welcomed = false;
     socket.onopen = () => {
       this.backoffMs = BACKOFF_MIN_MS;
       socket.send(encodeHello(this.join.session, this.join.role, this.join.token, this.join.name));
@@ -89,6 +111,17 @@ export class Connection {
       if (!decoded.ok) {
         this.badFrames++;
         console.warn(`flockxr: skipped a bad frame: ${decoded.reason}`);
+        // The server's Welcome in a protocol version this page does not speak: nothing it sends will decode.
+        if (!this.welcomed && decoded.reason.startsWith('protocol version'))
+          this.refuse({ code: ErrorCode.VersionMismatch, codeName: 'VersionMismatch', reason: `the server's ${decoded.reason}: reload the page` });
+        return;
+      }
+      if (decoded.event.kind === 'welcome') this.welcomed = true;
+      // An error before the welcome answers the hello (the page sends nothing else that the
+      // server refuses before it joined); a shutdown notice is not a refusal.
+      if (decoded.event.kind === 'error' && !this.welcomed && decoded.event.code !== ErrorCode.ServerShutdown) {
+        this.listener.onEvent(decoded.event);
+        this.refuse({ code: decoded.event.code, codeName: decoded.event.codeName, reason: decoded.event.reason });
         return;
       }
       if (decoded.event.kind === 'pong') {
@@ -105,6 +138,17 @@ export class Connection {
       if (this.stopped) this.setState('closed', reason);
       else this.scheduleReconnect(reason);
     };
+  }
+
+  private refuse(refusal: Refusal): void {
+    this.stopped = true;
+    window.clearInterval(this.pingTimer);
+    window.clearTimeout(this.retryTimer);
+    const socket = this.socket;
+    this.socket = null;
+    socket?.close(1000, 'hello refused');
+    this.setState('refused', `${refusal.codeName}: ${refusal.reason}`);
+    this.listener.onRefused(refusal);
   }
 
   private ping(): void {

@@ -30,6 +30,8 @@ export class Hud {
   private readonly deny = el<HTMLButtonElement>('btn-deny');
   private noteTimer: number | undefined;
   memberNames = new Map<bigint, string>();
+  /** The role the URL asked for; the HUD says so when the server gave another. */
+  askedRole: Role | null = null;
 
   constructor(actions: HudActions) {
     this.take.onclick = () => actions.take();
@@ -41,13 +43,29 @@ export class Hud {
 
   connection(state: ConnectionState, reason: string): void {
     this.banner.hidden = state === 'open';
-    this.banner.textContent = state === 'reconnecting' ? `Reconnecting to the server… (${reason})` : state === 'closed' ? `Disconnected: ${reason}` : 'Connecting…';
+    this.banner.textContent =
+      state === 'reconnecting'
+        ? `Reconnecting to the server… (${reason})`
+        : state === 'closed'
+          ? `Disconnected: ${reason}`
+          : state === 'refused'
+            ? `Not joined: the server refused (${reason})`
+            : 'Connecting…';
     document.body.dataset.connection = state;
+  }
+
+  /** The page will not connect (its link must be fixed first): the banner says so. */
+  stopped(text: string): void {
+    this.banner.hidden = false;
+    this.banner.textContent = text;
+    document.body.dataset.connection = 'closed';
   }
 
   control(session: ControlSession, name: string): void {
     const me = session.memberId === null ? '' : ` #${session.memberId}`;
-    this.role.textContent = `${name}${me} · ${roleName(session.role)}`;
+    const asked =
+      this.askedRole !== null && session.memberId !== null && this.askedRole !== session.role ? ` (asked for ${roleName(this.askedRole)})` : '';
+    this.role.textContent = `${name}${me} · ${roleName(session.role)}${asked}`;
     const holder = session.holder === null ? 'nobody' : session.iHold ? 'you' : session.holderName || `member ${session.holder}`;
     this.holder.textContent = `control: ${holder}`;
     const joined = session.memberId !== null;

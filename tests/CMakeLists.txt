@@ -218,15 +218,17 @@ set_tests_properties("container: the image builds on a bare Debian 12; server an
 
 # Browser end to end: the real server and Debian's Chromium, headless, driven by playwright-core.
 if(FLOCKXR_BUILD_BROWSER_TESTS AND FLOCKXR_BUILD_WEB)
-  # drone_actions flies a simulated PX4 fleet (flockxr-dronesim) on the loopback DDS domain 66.
-  foreach(name page_loads desktop_drag shared_session xr_drag degrade drone_actions url_params marker_contrast)
+  # drone_actions flies a simulated PX4 fleet (flockxr-dronesim) on the loopback DDS domain 66;
+  # replay records a session flown by flockxr-client, then replays it (skipped while the server
+  # lacks --record or --replay).
+  foreach(name page_loads desktop_drag shared_session xr_drag degrade drone_actions url_params marker_contrast replay)
     add_test(NAME "browser: ${name}" COMMAND ${FLOCKXR_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/browser/${name}.test.mjs)
     set_tests_properties("browser: ${name}" PROPERTIES TIMEOUT 180
-      ENVIRONMENT "FLOCKXR_SERVER=$<TARGET_FILE:flockxr-server>;FLOCKXR_DRONESIM=$<TARGET_FILE:flockxr-dronesim>;FLOCKXR_SCENARIOS=${FLOCKXR_SCENARIOS};FLOCKXR_DDS_DOMAIN=66;${FLOCKXR_DDS_TEST_ENV};FLOCKXR_WEB_ROOT=${FLOCKXR_WEB_TEST_DIST};FLOCKXR_ARTIFACTS=${PROJECT_BINARY_DIR}/test-artifacts")
+      ENVIRONMENT "FLOCKXR_SERVER=$<TARGET_FILE:flockxr-server>;FLOCKXR_CLIENT=$<TARGET_FILE:flockxr-client>;FLOCKXR_DRONESIM=$<TARGET_FILE:flockxr-dronesim>;FLOCKXR_SCENARIOS=${FLOCKXR_SCENARIOS};FLOCKXR_DDS_DOMAIN=66;${FLOCKXR_DDS_TEST_ENV};FLOCKXR_WEB_ROOT=${FLOCKXR_WEB_TEST_DIST};FLOCKXR_ARTIFACTS=${PROJECT_BINARY_DIR}/test-artifacts")
   endforeach()
-  # Several pages (url_params): on a loaded 2-core machine each page takes up to a minute to
-  # start in software GL.
-  set_tests_properties("browser: url_params" PROPERTIES TIMEOUT 420)
+  # Several pages each (url_params), a 40 s recording before the replay (replay): on a loaded
+  # 2-core machine each page takes up to a minute to start in software GL.
+  set_tests_properties("browser: url_params" "browser: replay" PROPERTIES TIMEOUT 420)
   add_test(NAME "browser: the production build carries no test hooks, the test build does"
            COMMAND ${FLOCKXR_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/browser/builds.test.mjs)
   set_tests_properties("browser: the production build carries no test hooks, the test build does" PROPERTIES TIMEOUT 30

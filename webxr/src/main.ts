@@ -1,5 +1,5 @@
 /// The FlockXR browser client: composes the connection, my control session, the scene layers,
-/// the desktop and immersive inputs and the HUD. URL parameters (checked
+/// the desktop and immersive inputs, the HUD and a replay's timeline. URL parameters (checked
 /// in url-params.ts before anything joins; the page says what is wrong and does not join):
 /// session, role (operator|spectator|admin), token, name, ws (the WebSocket URL), align (T_V^I:
 /// tx,ty,tz,yawDeg,scale), antialias (0: off, for software rendering), bench (a synthetic load
@@ -11,9 +11,12 @@ import { XrInput } from './input/xr-input';
 import { Connection, type ConnectionState, type Refusal } from './net/connection';
 import {
   ErrorCode,
+  ReplayAction,
   Role,
   encodeDroneAction,
   encodeMemberPose,
+  encodeReplayControl,
+  type ReplayView,
   type ServerEvent,
   type Vec,
 } from './protocol/wire';
@@ -24,10 +27,13 @@ import { Stage } from './scene/stage';
 import { TeamOverlays } from './scene/team-overlays';
 import { VoxelLayer } from './scene/voxel-layer';
 import { ControlSession } from './session/control';
+import { SeekReplies, type SeekStateKind } from './session/replay-seek';
 import { DronePanel } from './ui/drone-panel';
 import { FrameStats } from './ui/frame-stats';
 import { Hud } from './ui/hud';
 import { ProblemPanel, type ProblemItem } from './ui/problems';
+import { span, speedLabel } from './ui/replay-format';
+import { ReplayTimeline } from './ui/replay-timeline';
 import { XrPanel } from './ui/xr-panel';
 import { checkSession, parsePageParams, ROLES, withParam, type ParamProblem } from './url-params';
 import { installTestHooks } from './test-hooks';
@@ -52,6 +58,11 @@ let connectionState: ConnectionState = 'connecting';
 let sessionName: string | null = page.session;
 /** Why the server refused the hello, if it did. */
 let refusal: Refusal | null = null;
+/** The replay as the page last heard of it (null: a live session), and how many statuses came. */
+let replay: ReplayView | null = null;
+let replayStatuses = 0;
+/** The drones of the last TeamState as received (for the tests: what the page drew it from). */
+let lastTeam: { timeS: number; drones: { id: string; x: number; y: number; z: number }[] } | null = null;
 
 let connection: Connection | null = null;
 const send = (frame: Uint8Array): boolean => connection?.send(frame) ?? false;
@@ -67,6 +78,20 @@ const note = (text: string): void => hud.note(text);
 const autopilot = new DronePanel((droneId, action) => send(encodeDroneAction(droneId, action)), note);
 const desktop = new DesktopInput(stage, session, { handle: markers.mine, barycenter: () => barycenter, note });
 const problems = new ProblemPanel();
+const seekReplies = new SeekReplies();
+const replayCommand = (action: ReplayAction, positionS = 0, speed = 0): boolean => send(encodeReplayControl(action, positionS, speed));
+const timeline = new ReplayTimeline(
+  {
+    play: () => replayCommand(ReplayAction.Play),
+    pause: () => replayCommand(ReplayAction.Pause),
+    seek: (positionS) => {
+      seekReplies.sent(positionS);
+      return replayCommand(ReplayAction.Seek, positionS);
+    },
+    setSpeed: (speed) => replayCommand(ReplayAction.SetSpeed, 0, speed),
+  },
+  note,
+);
 const xrPanel = new XrPanel();
 const xr = new XrInput(stage, session, markers.mine, note, xrPanel, (button) => {
   if (session.takeoverRequester === null || !session.iHold) return;
@@ -82,6 +107,7 @@ if (page.alignment === null) {
 }
 
 function onEvent(event: ServerEvent): void {
+  if (hud.replay !== null) seekReplies.frame(event.kind);
   switch (event.kind) {
     case 'welcome':
       sessionName = event.session;
@@ -92,6 +118,7 @@ function onEvent(event: ServerEvent): void {
       break;
     case 'team':
       teamUpdates++;
+      lastTeam = { timeS: event.timeS, drones: event.drones.map((d) => ({ id: d.id, ...d.position })).sort((a, b) => (a.id < b.id ? -1 : a.id > b.id ? 1 : 0)) };
       barycenter = event.barycenter;
       drones.update(event.drones);
       autopilot.setDrones(drones.ids);
@@ -124,12 +151,72 @@ function onEvent(event: ServerEvent): void {
     case 'droneReport':
       autopilot.report(event.droneId, event.text);
       break;
+    case 'replay': {
+      const { kind: _kind, ...view } = event;
+      replay = view;
+      replayStatuses++;
+      if (hud.replay === null) enterReplay(view.recording);
+      for (const kind of seekReplies.status(view.positionS)) clearState(kind);
+      timeline.status(view);
+      break;
+    }
     case 'pong':
       break;
   }
 }
 
 const roleWord = (r: Role): string => Object.keys(ROLES).find((k) => ROLES[k] === r) ?? `role ${r}`;
+
+/** The server's sessions as the page last listed them (null: not listed). */
+let sessionList: string[] | null = null;
+
+/** A replay (its first ReplayStatus): the HUD says so, the live controls and my marker go. */
+function enterReplay(recording: string): void {
+  hud.setReplay(recording);
+  if (sessionList && sessionName) timeline.setRecordings(sessionList, sessionName, (picked) => location.assign(withParam(location.href, 'session', picked)));
+  markers.mineShown = false;
+  desktop.goalMode = false;
+  hud.control(session, name);
+  note(`A replay of ${recording || 'a recording'}: every visitor watches.`);
+}
+
+/** A replay sought to a moment before the recording's first message of `kind`: none is shown. */
+function clearState(kind: SeekStateKind): void {
+  switch (kind) {
+    case 'snapshot':
+      voxels.snapshot(0n, 0, new Uint16Array(0));
+      break;
+    case 'goal':
+      overlays.clearGoal();
+      break;
+    case 'control':
+      session.status({ kind: 'control', holder: null, holderName: '', epoch: 0n, takeoverRequester: null });
+      break;
+    case 'members':
+      hud.memberNames = new Map();
+      membersSeen = markers.members([], session.memberId);
+      break;
+    case 'plan':
+      overlays.path([]);
+      break;
+    case 'team':
+      drones.update([]);
+      overlays.clearTeam();
+      lastTeam = null;
+      hud.teamSummary(0, 0, voxels.size, overlays.planPoints);
+      break;
+  }
+}
+
+/** The connection went away: no timeline until a (re)join's status says it is a replay again. */
+function leaveReplay(): void {
+  if (hud.replay === null) return;
+  timeline.hide();
+  hud.setReplay(null);
+  markers.mineShown = true;
+  replay = null;
+  hud.control(session, name);
+}
 
 /** The sessions of the server the page joins (GET /api/sessions); null when that server is not
  * this page's (another origin's list is not ours to fetch) or did not answer with a list. */
@@ -187,6 +274,7 @@ async function showRefusal(r: Refusal): Promise<void> {
 /** Joins the session: the URL's (checked against the server's list), else the server's first. */
 async function join(): Promise<void> {
   const sessions = await listSessions();
+  sessionList = sessions;
   let chosen = page.session;
   if (chosen !== null && sessions !== null) {
     const problem = checkSession(chosen, sessions);
@@ -205,7 +293,10 @@ async function join(): Promise<void> {
       onEvent,
       onState: (state, reason) => {
         connectionState = state;
-        if (state !== 'open') session.disconnected();
+        if (state !== 'open') {
+          session.disconnected();
+          leaveReplay();
+        }
         hud.connection(state, reason);
       },
       onLatency: (rtt) => hud.latencyMs(rtt),
@@ -251,14 +342,24 @@ function sendMemberPose(): void {
     lastPose.q.angleTo(q) > 0.017 ||
     lastPose.marker !== marker ||
     now - lastPose.atMs >= 1000;
-  // Only once joined: the server refuses it before the Welcome.
-  if (!changed || !connection?.joined) return;
+  // Only once joined (the server refuses it before the Welcome), and not in a replay: its
+  // visitors watch a recording, they are not part of it.
+  if (!changed || !connection?.joined || hud.replay !== null) return;
   if (send(encodeMemberPose({ position, orientation: { x: q.x, y: q.y, z: q.z, w: q.w } }, session.marker)))
     lastPose = { p: position, q, marker, atMs: now };
 }
 
 /// What the headset's panel says (the page HUD's essentials).
 function xrPanelLines(): string[] {
+  if (hud.replay !== null && replay) {
+    const at = timeline.estimate();
+    return [
+      `REPLAY · ${replay.recording}`,
+      `${replay.playing ? '▶' : '❚❚'} ${span(at.positionS)} / ${span(replay.durationS)} · ${speedLabel(replay.speed)}`,
+      `session ${at.sessionTimeS.toFixed(1)} s`,
+      connectionState === 'open' ? `connected · ${drones.ids.length} drones` : `!${connectionState}…`,
+    ];
+  }
   if (refusal) return ['FlockXR', `!refused: ${refusal.codeName}`, refusal.reason.slice(0, 40)];
   const holder = session.holder === null ? 'nobody' : session.iHold ? 'you' : session.holderName || `member ${session.holder}`;
   const lines = [`FlockXR · ${name} (${roleParam})`, `control: ${holder}`];
@@ -279,6 +380,7 @@ stage.renderer.setAnimationLoop((timeMs: number) => {
     xrPanel.show(xrPanelLines());
   }
   else desktop.update();
+  timeline.tick(now);
   markers.place(session.marker, barycenter);
   markers.animate(timeMs);
   overlays.migrationPoint.rotation.z += 0.02;
@@ -303,6 +405,14 @@ if (__FLOCKXR_TEST_BUILD__) {
       problems: [...problems.shown],
       problemsShown: problems.visible,
       refusal: refusal ? `${refusal.codeName}: ${refusal.reason}` : null,
+      replay,
+      replayStatuses,
+      replayMode: hud.replay !== null,
+      timeline: timeline.describe(),
+      seeksSent: timeline.seeksSent,
+      lastTeam,
+      dronesDrawn: drones.positions(),
+      markerShown: markers.mineShown,
       takeShown: document.getElementById('btn-take')!.offsetParent !== null,
       goalShown: document.getElementById('btn-goal')!.offsetParent !== null,
       hudTitle: document.getElementById('hud-title')!.textContent,
@@ -332,6 +442,7 @@ if (__FLOCKXR_TEST_BUILD__) {
       xrGrabs: xr.grabs,
       xrControllers: xr.connected,
       xrPanel: xrPanel.text,
+      xrPanelPreview: xrPanelLines(),
       autopilotShown: !document.getElementById('hud-autopilot')!.hidden,
       droneReports: [...autopilot.reports],
     }),

@@ -1,5 +1,5 @@
 /// What the browser tests and the benchmark read and drive: `window.__flockxr`. A scene
-/// summary, screen
+/// summary (with the replay's status and the drones as drawn and as last received), screen
 /// positions of scene objects (for real mouse drags), the marker's position in the XR reference
 /// space (for an emulated controller), the scene's colours, and the frame-time statistics.
 import * as THREE from 'three';

@@ -56,7 +56,8 @@ export class DesktopInput {
     if (e.button !== 0) return;
     this.down = { x: e.clientX, y: e.clientY };
     this.ray(e);
-    if (this.goalMode || this.raycaster.intersectObject(this.hooks.handle, false).length === 0) return;
+    // A hidden marker (a replay has none) is never grabbed: the raycaster does not skip hidden objects.
+    if (this.goalMode || !this.hooks.handle.visible || this.raycaster.intersectObject(this.hooks.handle, false).length === 0) return;
     if (!this.session.canCommand) return this.hooks.note('Spectators watch: the marker moves for operators and admins.');
     if (!this.session.iHold) return this.hooks.note('Take control first: the marker moves the team only for the holder.');
     const handleWorld = this.hooks.handle.getWorldPosition(new THREE.Vector3());

@@ -68,7 +68,8 @@ export class XrInput {
   }
 
   private grab(controller: THREE.Object3D): void {
-    if (this.holder) return;
+    // A hidden marker (a replay has none) is never grabbed.
+    if (this.holder || !this.handle.visible) return;
     const at = controller.getWorldPosition(new THREE.Vector3());
     const marker = this.handle.getWorldPosition(new THREE.Vector3());
     if (at.distanceTo(marker) > GRAB_RADIUS_M) return;

@@ -21,6 +21,9 @@ import { Ping } from '../generated/flockxr/wire/ping';
 import { PlanPath } from '../generated/flockxr/wire/plan-path';
 import { Pong } from '../generated/flockxr/wire/pong';
 import { Quat } from '../generated/flockxr/wire/quat';
+import { ReplayAction } from '../generated/flockxr/wire/replay-action';
+import { ReplayControl } from '../generated/flockxr/wire/replay-control';
+import { ReplayStatus } from '../generated/flockxr/wire/replay-status';
 import { Role } from '../generated/flockxr/wire/role';
 import { TakeControl } from '../generated/flockxr/wire/take-control';
 import { TeamState } from '../generated/flockxr/wire/team-state';
@@ -28,7 +31,7 @@ import { UserTarget } from '../generated/flockxr/wire/user-target';
 import { Vec3 } from '../generated/flockxr/wire/vec3';
 import { Welcome } from '../generated/flockxr/wire/welcome';
 
-export { ControlAction, DroneActionKind, ErrorCode, Role };
+export { ControlAction, DroneActionKind, ErrorCode, ReplayAction, Role };
 
 /// The protocol version this client speaks (Envelope.protocol_version).
 export const PROTOCOL_VERSION = 1;
@@ -67,6 +70,24 @@ export interface MemberView {
 /// Voxel keys as (x, y, z) triples of OctoMap depth-16 keys.
 export type VoxelKeys = Uint16Array;
 
+/** Where a replay stands (flockxr-server --replay): sent on join, on every change and at 4 Hz
+ * while it plays; never in a live session. Times in seconds. */
+export interface ReplayView {
+  /** The recording's file name. */
+  recording: string;
+  /** Wall-clock time of the recording's first message [s since 1970, UTC]. */
+  startUnixS: number;
+  /** From the first message to the last [s]. */
+  durationS: number;
+  /** Where the replay stands [s from the first message]. */
+  positionS: number;
+  /** The recorded session's clock there (TeamState.time_s) [s]. */
+  sessionTimeS: number;
+  playing: boolean;
+  /** Playback speed, 0.25 to 4. */
+  speed: number;
+}
+
 export type ServerEvent =
   | { kind: 'welcome'; session: string; role: Role; memberId: bigint; serverTimeS: number }
   | {
@@ -94,7 +115,9 @@ export type ServerEvent =
   | { kind: 'pong'; nonce: bigint; clientTimeS: number; serverTimeS: number }
   | { kind: 'members'; members: MemberView[] }
   /** What a drone's autopilot answered or reported (PX4's acks and state), to every member. */
-  | { kind: 'droneReport'; droneId: string; timeS: number; text: string };
+  | { kind: 'droneReport'; droneId: string; timeS: number; text: string }
+  /** Where a replay stands (only a replay's server sends it). */
+  | ({ kind: 'replay' } & ReplayView);
 
 export type Decoded = { ok: true; event: ServerEvent } | { ok: false; reason: string };
 
@@ -203,6 +226,19 @@ function decodeMessage(envelope: Envelope): ServerEvent | string {
       const m = envelope.message(new DroneReport()) as DroneReport;
       return { kind: 'droneReport', droneId: m.droneId() ?? '', timeS: m.timeS(), text: m.text() ?? '' };
     }
+    case Message.ReplayStatus: {
+      const m = envelope.message(new ReplayStatus()) as ReplayStatus;
+      return {
+        kind: 'replay',
+        recording: m.recording() ?? '',
+        startUnixS: m.startUnixS(),
+        durationS: m.durationS(),
+        positionS: m.positionS(),
+        sessionTimeS: m.sessionTimeS(),
+        playing: m.playing(),
+        speed: m.speed(),
+      };
+    }
     default:
       return `message type ${envelope.messageType()} is not one the server sends`;
   }
@@ -289,4 +325,12 @@ export function encodeDroneAction(droneId: string, action: DroneActionKind): Uin
   const b = new flatbuffers.Builder(64);
   const id = b.createString(droneId);
   return finish(b, Message.DroneAction, DroneAction.createDroneAction(b, id, action));
+}
+
+/** A replay viewer's request (any role; a live session refuses it with UnknownType): play,
+ * pause, seek to `positionS` [s from the recording's start] or set the speed (0.25 to 4; the
+ * server refuses others). The fields an action does not use are sent as 0. */
+export function encodeReplayControl(action: ReplayAction, positionS = 0, speed = 0): Uint8Array {
+  const b = new flatbuffers.Builder(48);
+  return finish(b, Message.ReplayControl, ReplayControl.createReplayControl(b, action, positionS, speed));
 }

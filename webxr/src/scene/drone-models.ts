@@ -61,6 +61,13 @@ export class DroneModels {
       }
   }
 
+  /// Where each drone is drawn [m, frame I], in id order (the tests compare it with TeamState).
+  positions(): { id: string; x: number; y: number; z: number }[] {
+    return [...this.models.entries()]
+      .sort(([a], [b]) => (a < b ? -1 : a > b ? 1 : 0))
+      .map(([id, m]) => ({ id, x: m.root.position.x, y: m.root.position.y, z: m.root.position.z }));
+  }
+
   lostCount(): number {
     let n = 0;
     for (const m of this.models.values()) if (m.lost) n++;

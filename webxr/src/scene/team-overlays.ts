@@ -47,6 +47,7 @@ export class TeamOverlays {
   }
 
   team(barycenter: Vec, migrationPoint: Vec, userForce: Vec, commanded: Vec[]): void {
+    this.barycenter.visible = this.migrationPoint.visible = true;
     this.barycenter.position.set(barycenter.x, barycenter.y, barycenter.z);
     this.migrationPoint.position.set(migrationPoint.x, migrationPoint.y, migrationPoint.z);
     const matrix = new THREE.Matrix4();
@@ -76,6 +77,18 @@ export class TeamOverlays {
     this.plan = new THREE.Mesh(new THREE.TubeGeometry(curve, Math.min(400, points.length * 4), 0.025, 6, false), this.planMaterial);
     this.plan.name = 'plan';
     this.group.add(this.plan);
+  }
+
+  /// No team state to show (a replay sought to before its first TeamState): hidden until the next.
+  clearTeam(): void {
+    this.barycenter.visible = this.migrationPoint.visible = this.force.visible = false;
+    this.commanded.count = 0;
+    this.forceN = 0;
+  }
+
+  /// No goal to show (a replay sought to before its first FinalGoal).
+  clearGoal(): void {
+    this.goal.visible = false;
   }
 
   finalGoal(position: Vec): void {

@@ -1,5 +1,7 @@
 /// The heads-up display: connection state (with a banner while reconnecting), my role, who
-/// holds control, takeover requests to grant or deny, the ping latency, and short notes.
+/// holds control, takeover requests to grant or deny, the ping latency, and short notes. In a
+/// replay its title says so ("REPLAY · <recording>") and the controls that command the live
+/// team (take control, set goal, the autopilot) are hidden: everyone watches.
 import type { ConnectionState } from '../net/connection';
 import { Role } from '../protocol/wire';
 import type { ControlSession } from '../session/control';
@@ -17,6 +19,9 @@ const roleName = (r: Role): string => (r === Role.Admin ? 'admin' : r === Role.O
 
 export class Hud {
   private readonly banner = el('banner');
+  private readonly title = el('hud-title');
+  private readonly help = el('hud-help');
+  private readonly helpLive = el('hud-help').textContent ?? '';
   private readonly role = el('hud-role');
   private readonly holder = el('hud-holder');
   private readonly latency = el('hud-latency');
@@ -32,6 +37,8 @@ export class Hud {
   memberNames = new Map<bigint, string>();
   /** The role the URL asked for; the HUD says so when the server gave another. */
   askedRole: Role | null = null;
+  /** The recording shown, or null in a live session. */
+  replay: string | null = null;
 
   constructor(actions: HudActions) {
     this.take.onclick = () => actions.take();
@@ -63,9 +70,10 @@ export class Hud {
 
   control(session: ControlSession, name: string): void {
     const me = session.memberId === null ? '' : ` #${session.memberId}`;
+    // A replay makes every visitor a spectator: no news there.
     const asked =
-      this.askedRole !== null && session.memberId !== null && this.askedRole !== session.role ? ` (asked for ${roleName(this.askedRole)})` : '';
-    this.role.textContent = `${name}${me} · ${roleName(session.role)}${asked}`;
+      this.replay === null && this.askedRole !== null && session.memberId !== null && this.askedRole !== session.role ? ` (asked for ${roleName(this.askedRole)})` : '';
+    this.role.textContent = `${name}${me} · ${roleName(session.role)}${asked}${this.replay !== null ? ' · a replay' : ''}`;
     const holder = session.holder === null ? 'nobody' : session.iHold ? 'you' : session.holderName || `member ${session.holder}`;
     this.holder.textContent = `control: ${holder}`;
     const joined = session.memberId !== null;
@@ -78,6 +86,16 @@ export class Hud {
     this.request.hidden = !(session.iHold && requester !== null);
     if (requester !== null) this.request.firstElementChild!.textContent = `${this.memberNames.get(requester) ?? `member ${requester}`} asks for control`;
     document.body.dataset.role = roleName(session.role);
+  }
+
+  /** A replay of `recording` (or live again, null): the title, the help and which controls show. */
+  setReplay(recording: string | null): void {
+    if (recording === this.replay) return;
+    this.replay = recording;
+    this.title.textContent = recording === null ? 'FlockXR' : `REPLAY · ${recording || 'recording'}`;
+    this.help.textContent = recording === null ? this.helpLive : 'A recording: every visitor watches. Play, pause and drag the timeline below to seek; drag to orbit, right-drag pans, wheel zooms.';
+    if (recording === null) delete document.body.dataset.replay;
+    else document.body.dataset.replay = 'on';
   }
 
   latencyMs(rtt: number): void {

@@ -1,5 +1,6 @@
 /// The HUD inside the headset: a small panel on the left controller with my role, who holds
-/// control, a pending takeover request (A grants it, B denies it) and the connection. Drawn
+/// control, a pending takeover request (A grants it, B denies it) and the connection; in a
+/// replay, the recording, where it stands and the session time instead. Drawn
 /// on a canvas texture, redrawn only when its text changes.
 import * as THREE from 'three';
 
@@ -37,11 +38,15 @@ export class XrPanel {
     ctx.clearRect(0, 0, WIDTH_PX, HEIGHT_PX);
     ctx.fillStyle = 'rgba(16, 24, 32, 0.85)';
     ctx.fillRect(0, 0, WIDTH_PX, HEIGHT_PX);
-    ctx.font = '600 30px system-ui, sans-serif';
     ctx.textBaseline = 'top';
     lines.forEach((line, i) => {
+      const text = line.replace(/^!/, '');
+      // A long line (a recording's file name) gets a smaller font rather than being cut off.
+      let px = 30;
+      ctx.font = `600 ${px}px system-ui, sans-serif`;
+      while (px > 16 && ctx.measureText(text).width > WIDTH_PX - 32) ctx.font = `600 ${--px}px system-ui, sans-serif`;
       ctx.fillStyle = i === 0 ? '#ffffff' : line.startsWith('!') ? '#ffcc80' : '#cfd8dc';
-      ctx.fillText(line.replace(/^!/, ''), 16, 12 + i * 38);
+      ctx.fillText(text, 16, 12 + i * 38, WIDTH_PX - 32);
     });
     this.texture.needsUpdate = true;
   }

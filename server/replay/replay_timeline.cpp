@@ -81,6 +81,13 @@ Result<std::unique_ptr<ReplayTimeline>> ReplayTimeline::open(const std::string& 
   timeline->start_ns_ = start;
   timeline->end_ns_ = end;
   timeline->session_ = std::move(session);
+  // The map's resolution, for the empty map before the first snapshot.
+  if (const auto snap = timeline->channels_->snapshot; snap && !timeline->reader_->index(*snap).empty()) {
+    auto first = timeline->reader_->read(timeline->reader_->index(*snap).front());
+    if (!first) return first.error();
+    if (auto decoded = protocol::decode_server_frame(first->data))
+      if (const auto* s = std::get_if<protocol::OccupancySnapshot>(&*decoded)) timeline->resolution_m_ = s->resolution_m;
+  }
   return timeline;
 }
 
@@ -91,37 +98,43 @@ ReplayTimeline::~ReplayTimeline() = default;
 
 Result<std::vector<protocol::Frame>> ReplayTimeline::state_at(std::uint64_t unix_ns, std::uint64_t& map_version) {
   std::vector<protocol::Frame> out;
-  // The map: the last snapshot, then every delta after it that chains on.
-  if (channels_->snapshot) {
-    if (const auto* ref = last_at_or_before(reader_->index(*channels_->snapshot), unix_ns)) {
-      auto message = reader_->read(*ref);
-      if (!message) return message.error();
-      auto decoded = protocol::decode_server_frame(message->data);
-      if (!decoded) return decoded.error().with_context("a recorded map snapshot: ");
-      const auto* snapshot = std::get_if<protocol::OccupancySnapshot>(&*decoded);
-      if (!snapshot) return invalid_input("the map snapshot channel holds another message");
-      std::unordered_set<map::VoxelKey, map::VoxelKeyHash> voxels(snapshot->voxels.begin(), snapshot->voxels.end());
-      std::uint64_t version = snapshot->version;
-      if (channels_->delta) {
-        const auto& deltas = reader_->index(*channels_->delta);
-        auto it = std::upper_bound(deltas.begin(), deltas.end(), ref->log_time_ns,
-                                   [](std::uint64_t t, const mcap::MessageRef& r) { return t < r.log_time_ns; });
-        for (; it != deltas.end() && it->log_time_ns <= unix_ns; ++it) {
-          auto delta_message = reader_->read(*it);
-          if (!delta_message) return delta_message.error();
-          auto d = protocol::decode_server_frame(delta_message->data);
-          if (!d) return d.error().with_context("a recorded map delta: ");
-          const auto* delta = std::get_if<protocol::OccupancyDelta>(&*d);
-          if (!delta || delta->from != version) continue;  // already in the snapshot
-          for (const auto& k : delta->removed) voxels.erase(k);
-          voxels.insert(delta->added.begin(), delta->added.end());
-          version = delta->to;
-        }
+  // The map: the last snapshot, then every delta after it that chains on; before the first
+  // snapshot, an empty map (the viewer's map must not stay at a later moment's).
+  const auto* snapshot_ref = channels_->snapshot ? last_at_or_before(reader_->index(*channels_->snapshot), unix_ns) : nullptr;
+  if (!snapshot_ref) {
+    out.push_back(protocol::encode_snapshot(0, resolution_m_, {}));
+    map_version = 0;
+  } else {
+    auto message = reader_->read(*snapshot_ref);
+    if (!message) return message.error();
+    auto decoded = protocol::decode_server_frame(message->data);
+    if (!decoded) return decoded.error().with_context("a recorded map snapshot: ");
+    const auto* snapshot = std::get_if<protocol::OccupancySnapshot>(&*decoded);
+    if (!snapshot) return invalid_input("the map snapshot channel holds another message");
+    std::unordered_set<map::VoxelKey, map::VoxelKeyHash> voxels(snapshot->voxels.begin(), snapshot->voxels.end());
+    std::uint64_t version = snapshot->version;
+    if (channels_->delta) {
+      const auto& deltas = reader_->index(*channels_->delta);
+      auto it = std::upper_bound(deltas.begin(), deltas.end(), snapshot_ref->log_time_ns,
+                                 [](std::uint64_t t, const mcap::MessageRef& r) { return t < r.log_time_ns; });
+      for (; it != deltas.end() && it->log_time_ns <= unix_ns; ++it) {
+        auto delta_message = reader_->read(*it);
+        if (!delta_message) return delta_message.error();
+        auto d = protocol::decode_server_frame(delta_message->data);
+        if (!d) return d.error().with_context("a recorded map delta: ");
+        const auto* delta = std::get_if<protocol::OccupancyDelta>(&*d);
+        if (!delta || delta->from != version) continue;  // already in the snapshot
+        for (const auto& k : delta->removed) voxels.erase(k);
+        voxels.insert(delta->added.begin(), delta->added.end());
+        version = delta->to;
       }
-      out.push_back(protocol::encode_snapshot(version, snapshot->resolution_m, {voxels.begin(), voxels.end()}));
-      map_version = version;
     }
+    out.push_back(protocol::encode_snapshot(version, snapshot->resolution_m, {voxels.begin(), voxels.end()}));
+    map_version = version;
   }
+  // No plan yet at that moment: an empty one, so that a later moment's plan is not left drawn.
+  if (channels_->plan && !last_at_or_before(reader_->index(*channels_->plan), unix_ns))
+    out.push_back(protocol::encode_plan({0, 0.0, {}, "no plan yet"}));
   for (const auto& channel : {channels_->goal, channels_->control_status, channels_->members, channels_->plan, channels_->team_state}) {
     if (!channel) continue;
     const auto* ref = last_at_or_before(reader_->index(*channel), unix_ns);

@@ -40,8 +40,9 @@ class ReplayTimeline {
 
   /// What a viewer needs to see the session as it was at `unix_ns`: the map rebuilt from the
   /// last snapshot at or before it and the deltas after it (one OccupancySnapshot frame, whose
-  /// version lands in `map_version`), then the last goal, control status, members, plan and
-  /// team state recorded at or before it.
+  /// version lands in `map_version`; an empty one before the first snapshot), then the last
+  /// goal, control status, members, plan (an empty one before the first) and team state
+  /// recorded at or before it.
   Result<std::vector<protocol::Frame>> state_at(std::uint64_t unix_ns, std::uint64_t& map_version);
 
   /// Every broadcast frame recorded in (after_ns, until_ns], in recording order. `map_version`
@@ -64,6 +65,7 @@ class ReplayTimeline {
   std::unique_ptr<Channels> channels_;
   std::uint64_t start_ns_ = 0, end_ns_ = 0;
   std::string session_;
+  double resolution_m_ = 0.1;  ///< the recorded map's voxel edge [m] (its first snapshot's)
 };
 
 }  // namespace flockxr::replay

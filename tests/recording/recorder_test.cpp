@@ -199,6 +199,16 @@ TEST_CASE("a seek rebuilds the map from the last snapshot and the deltas after i
   CHECK(std::get<protocol::TeamState>(*team).barycenter.x() == doctest::Approx(2.0));
   CHECK(timeline.session_time_at(teams[2].log_time_ns) == doctest::Approx(0.2));
 
+  // Before the first message: an empty map, so that a later moment's map is not left drawn.
+  std::uint64_t early_version = 99;
+  auto early = timeline.state_at(timeline.start_ns() - 1, early_version);
+  REQUIRE(early.ok());
+  CHECK(early_version == 0);
+  auto empty = protocol::decode_server_frame(*early->front());
+  REQUIRE(empty.ok());
+  CHECK(std::get<protocol::OccupancySnapshot>(*empty).voxels.empty());
+  CHECK(std::get<protocol::OccupancySnapshot>(*empty).resolution_m == doctest::Approx(res));
+
   // Playing on from there: the periodic snapshot at version 7 is not handed out, the delta 7->8 is.
   auto frames = timeline.frames_between(teams[2].log_time_ns, timeline.end_ns(), version);
   REQUIRE(frames.ok());

@@ -20,6 +20,7 @@ include(cmake/FlockxrOptions.cmake)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(octomap REQUIRED)
 find_package(FlatBuffers REQUIRED CONFIG)
+find_package(spdlog 1.10 REQUIRED)  # the one logger's back end (actors/common/log/)
 
 if(FLOCKXR_BUILD_TESTS)
   enable_testing()

@@ -3,6 +3,13 @@ add_library(flockxr_result INTERFACE)
 add_library(flockxr::result ALIAS flockxr_result)
 target_include_directories(flockxr_result INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 
+# The one logger (every program's diagnostics on stderr, tagged with their component): a thin
+# header over Debian's compiled spdlog, which stays private to common/log/log.cpp.
+add_library(flockxr_log common/log/log.cpp)
+add_library(flockxr::log ALIAS flockxr_log)
+target_include_directories(flockxr_log PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(flockxr_log PRIVATE spdlog::spdlog flockxr::options)
+
 add_subdirectory(map)
 add_subdirectory(planner)
 add_subdirectory(admittance)
@@ -23,4 +30,4 @@ add_library(flockxr_actors
 add_library(flockxr::actors ALIAS flockxr_actors)
 target_include_directories(flockxr_actors PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(flockxr_actors PUBLIC flockxr::session flockxr::protocol flockxr::team flockxr::map
-  flockxr::planner flockxr::sim flockxr::scenario flockxr::drone caf::core PRIVATE flockxr::options)
+  flockxr::planner flockxr::sim flockxr::scenario flockxr::drone caf::core PRIVATE flockxr::log flockxr::options)

@@ -46,7 +46,7 @@ FROM debian:12-slim AS runtime
 RUN echo force-unsafe-io > /etc/dpkg/dpkg.cfg.d/flockxr-unsafe-io \
  && apt-get update -qq \
  && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends \
-      libcaf-core0.17 libddsc0debian liboctomap1.9 libyaml-cpp0.7 libflatbuffers2 libssl3 \
+      libcaf-core0.17 libddsc0debian liboctomap1.9 libyaml-cpp0.7 libflatbuffers2 libssl3 libspdlog1.10 \
       curl >/dev/null \
  && rm -rf /var/lib/apt/lists/* /var/cache/apt/*.bin /etc/dpkg/dpkg.cfg.d/flockxr-unsafe-io \
  && useradd --system --no-create-home --shell /usr/sbin/nologin flockxr

@@ -19,7 +19,7 @@ done
 packages=(
   cmake make g++ ccache pkg-config
   libeigen3-dev liboctomap-dev
-  libyaml-cpp-dev libcli11-dev
+  libyaml-cpp-dev libcli11-dev libspdlog-dev
   libflatbuffers-dev flatbuffers-compiler
   libcaf-dev libboost1.81-dev libssl-dev
   cyclonedds-dev cyclonedds-tools

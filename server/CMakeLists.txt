@@ -36,7 +36,8 @@ find_package(OpenSSL REQUIRED)
 add_library(flockxr_net net/ws_server.cpp net/frame_queue.cpp net/tls_context.cpp net/http_routes.cpp net/log.cpp
   net/connection_limits.cpp net/web_security.cpp net/read_boundary.cpp)
 target_include_directories(flockxr_net PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(flockxr_net PUBLIC flockxr::actors Boost::headers OpenSSL::SSL OpenSSL::Crypto PRIVATE flockxr::options)
+target_link_libraries(flockxr_net PUBLIC flockxr::actors flockxr::log Boost::headers OpenSSL::SSL OpenSSL::Crypto
+  PRIVATE flockxr::options)
 
 # The server's configuration file (YAML).
 find_package(yaml-cpp REQUIRED)
@@ -60,4 +61,4 @@ target_compile_definitions(flockxr-server PRIVATE
   FLOCKXR_DEFAULT_SCENARIO="${PROJECT_SOURCE_DIR}/deploy/scenarios/paper.yaml"
   FLOCKXR_DEFAULT_WEB_ROOT="${FLOCKXR_WEB_DIST}")
 target_link_libraries(flockxr-server PRIVATE flockxr_embedded flockxr_net flockxr_server_config flockxr_dds_link flockxr_replay CLI11::CLI11
-  flockxr::options)
+  flockxr::log flockxr::options)

@@ -1,5 +1,6 @@
 // flockxr-server: sessions whose drones are simulated in-process or fly over the DDS drone
 // link, served over HTTP + WebSocket.
+#include "common/log/log.hpp"
 #include "config/server_config.hpp"
 #include "dds/dds_link.hpp"
 #include "dds/ros2_definitions.hpp"
@@ -7,7 +8,6 @@
 #include "config/scenario_text.hpp"
 #include "embedded/embedded_session.hpp"
 #include "embedded/recording_tap.hpp"
-#include "net/log.hpp"
 #include "net/ws_server.hpp"
 #include "mcap/recover.hpp"
 #include "protocol/codec.hpp"
@@ -50,7 +50,7 @@ int serve_replays(caf::actor_system& system, const flockxr::server::ServerConfig
   using namespace flockxr;
   auto replays = replay::spawn_replays(system, path);
   if (!replays) {
-    std::cerr << "flockxr-server: --replay " << replays.error().reason << "\n";
+    log::error("replay", "--replay " + replays.error().reason);
     return 1;
   }
   server::WsServer web(system, *replays, config.net);
@@ -59,7 +59,7 @@ int serve_replays(caf::actor_system& system, const flockxr::server::ServerConfig
     for (const auto& [name, actor] : *replays) caf::anon_send_exit(actor, caf::exit_reason::user_shutdown);
   };
   if (const auto* why = std::get_if<std::string>(&started)) {
-    std::cerr << "flockxr-server: " << *why << "\n";
+    log::error("net", *why);
     stop_replays();
     return 1;
   }
@@ -93,7 +93,9 @@ int main(int argc, char** argv) {
   app.add_option("--dds-domain", dds_domain, "DDS domain of the drone link (overrides the configuration)")
       ->check(CLI::Range(0, 232));
   app.add_option("--run-for", run_for_s, "Stop after this many seconds (0: until SIGINT or SIGTERM)");
-  app.add_option("--log-level", log_level, "What goes to stderr: error, warn, info (refusals, closes) or debug (every transport end)")
+  app.add_option("--log-level", log_level,
+                 "What every part (net, dds, map, recording) logs to stderr: error, warn, info (refusals, closes, drones "
+                 "joining) or debug (every transport end)")
       ->check(CLI::IsMember({"error", "warn", "info", "debug"}))
       ->capture_default_str();
   app.add_option("--record", record_dir, "Record every session into this directory (MCAP, one file per session run)");
@@ -107,7 +109,8 @@ int main(int argc, char** argv) {
   // A file over the process's size limit (ulimit -f) is a write error the recorder reports,
   // not a signal that ends the server.
   std::signal(SIGXFSZ, SIG_IGN);
-  server::set_log_level(*server::parse_log_level(log_level));
+  log::set_program("flockxr-server");
+  log::set_level(*log::parse_level(log_level));
 
   if (!recover_path.empty()) {
     if (recover_out.empty()) {
@@ -116,7 +119,7 @@ int main(int argc, char** argv) {
     }
     const auto report = mcap::recover(recover_path, recover_out);
     if (!report) {
-      std::cerr << "flockxr-server: --recover " << recover_path << ": " << report.error().reason << "\n";
+      log::error("recording", "--recover " + recover_path + ": " + report.error().reason);
       return 1;
     }
     std::cout << "flockxr-server: recovered " << report->messages << " messages in " << report->chunks << " chunks of "
@@ -126,7 +129,7 @@ int main(int argc, char** argv) {
 
   auto loaded = config_path.empty() ? server::default_server_config(scenario_path) : server::load_server_config(config_path);
   if (!loaded.config) {
-    std::cerr << "flockxr-server: " << loaded.error << "\n";
+    log::error("server", loaded.error);
     return 2;
   }
   server::ServerConfig& config = *loaded.config;
@@ -162,7 +165,7 @@ int main(int argc, char** argv) {
         else link = std::move(std::get<std::unique_ptr<dds::DdsLink>>(opened));
       }
   if (!link_error.empty()) {
-    std::cerr << "flockxr-server: " << link_error << "\n";
+    log::error("dds", link_error);
     return 1;
   }
   const server::RemoteDroneSpawner remote = [&](std::size_t index, const sim::DroneSpawn& spawn, caf::actor team,
@@ -181,13 +184,13 @@ int main(int argc, char** argv) {
     if (!entry.record.enabled) continue;
     auto scenario_text = server::resolved_scenario_yaml(entry.scenario_path);
     if (!scenario_text) {
-      std::cerr << "flockxr-server: recording '" << entry.session.name << "': " << scenario_text.error().reason << "\n";
+      log::error("recording", "recording '" + entry.session.name + "': " + scenario_text.error().reason);
       return 1;
     }
     auto started = recording::SessionRecorder::start(
         entry.record, {entry.session.name, *scenario_text, entry.scenario_path, server::recorded_settings(config, entry)});
     if (!started) {
-      std::cerr << "flockxr-server: recording '" << entry.session.name << "': " << started.error().reason << "\n";
+      log::error("recording", "recording '" + entry.session.name + "': " + started.error().reason);
       return 1;
     }
     recorder_of[entry.session.name] = std::move(*started);
@@ -220,7 +223,7 @@ int main(int argc, char** argv) {
     if (recorder) {
       // A full disk or the size limit: a log line and a notice to the session's admins; the session goes on.
       recorder->on_stopped([session = sessions.back().session](const std::string& reason) {
-        server::log_line(server::LogLevel::kWarn, reason);
+        log::warn("recording", reason);
         caf::anon_send(session, actors::notice_atom::value, reason);
       });
       std::cout << "flockxr-server: recording session '" << entry.session.name << "' to " << recorder->path() << "\n";
@@ -250,7 +253,7 @@ int main(int argc, char** argv) {
     }
   };
   if (!link_error.empty()) {
-    std::cerr << "flockxr-server: " << link_error << "\n";
+    log::error("dds", link_error);
     stop_all();
     return 1;
   }
@@ -275,7 +278,7 @@ int main(int argc, char** argv) {
   server::WsServer web(system, by_name, config.net);
   const auto started = web.start();
   if (const auto* why = std::get_if<std::string>(&started)) {
-    std::cerr << "flockxr-server: " << *why << "\n";
+    log::error("net", *why);
     stop_all();
     return 1;
   }

@@ -100,6 +100,12 @@ add_executable(flockxr_net_core_tests net/frame_queue_test.cpp net/http_routes_t
 target_link_libraries(flockxr_net_core_tests PRIVATE flockxr_net flockxr_doctest_main flockxr::options)
 doctest_discover_tests(flockxr_net_core_tests TEST_PREFIX "net: ")
 
+# The one logger (common/log/): each line's program, level and component on stderr, the level
+# filter for every component, whole lines from threads; net's budgeted lines through it.
+add_executable(flockxr_log_tests log/log_test.cpp)
+target_link_libraries(flockxr_log_tests PRIVATE flockxr::log flockxr_net flockxr_doctest_main flockxr::options)
+doctest_discover_tests(flockxr_log_tests TEST_PREFIX "server: log: ")
+
 add_executable(flockxr_core_actor_tests session/core_actors_test.cpp)
 target_link_libraries(flockxr_core_actor_tests PRIVATE flockxr::actors flockxr_wire_generated flockxr_test_support flockxr::options)
 add_test(NAME "actors: map deltas and the team loop on the test coordinator" COMMAND flockxr_core_actor_tests)

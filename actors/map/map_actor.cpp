@@ -1,5 +1,6 @@
 #include "map/map_actor.hpp"
 
+#include "common/log/log.hpp"
 #include "map/core/occupancy_map.hpp"
 #include "protocol/codec.hpp"
 
@@ -44,7 +45,7 @@ caf::behavior map_actor(caf::event_based_actor* self, MapActorConfig config) {
         const auto report = state->map.insert_cloud(*cloud, T_I_B);
         if (!report.ok()) {
           ++state->refused_clouds;
-          caf::aout(self) << "map: refused a cloud: " << report.error << "\n";
+          log::warn("map", "refused a cloud: " + report.error);
         }
       },
       [=](window_atom, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, bool unknown_free) -> Field {

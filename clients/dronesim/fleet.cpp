@@ -1,5 +1,6 @@
 #include "fleet.hpp"
 
+#include "common/log/log.hpp"
 #include "dds/profile.hpp"
 #include "dds/px4_wire.hpp"
 #include "dds/take.hpp"
@@ -126,7 +127,8 @@ void Fleet::take_px4_inputs(Drone& d, double now_s) {
     const auto& m = *static_cast<const dds::px4::VehicleCommandMsg*>(sample);
     if (m.target_system != d.link.px4_system_id) return;  // for another vehicle
     const auto answer = d.px4.on_command(m.command, m.param1, m.param2, now_s);
-    if (config_.verbose) std::printf("dronesim: '%s' PX4 command %u: %s\n", d.id.c_str(), m.command, answer.why.c_str());
+    if (config_.verbose)
+      log::writef(log::Level::kInfo, "px4", "'%s' PX4 command %u: %s", d.id.c_str(), m.command, answer.why.c_str());
     dds::px4::CommandAckMsg ack{};
     ack.timestamp = dds::px4::micros(dds::wall_now_s());
     ack.command = m.command;
@@ -158,8 +160,9 @@ void Fleet::step(double dt_s, double now_s) {
     const sim::DroneCommand command = px4 ? d.px4.active(now_s, d.state) : d.failsafe.active(now_s, d.state);
     if (px4) {
       if (config_.verbose && d.was_offboard && !d.px4.offboard())
-        std::printf("dronesim: '%s' PX4 left offboard: no OffboardControlMode for %.2f s, holding at (%.2f, %.2f, %.2f), "
-                    "wall clock %.3f s\n",
+        log::writef(log::Level::kWarn, "px4",
+                    "'%s' PX4 left offboard: no OffboardControlMode for %.2f s, holding at (%.2f, %.2f, %.2f), "
+                    "wall clock %.3f s",
                     d.id.c_str(), config_.failsafe_timeout_s, command.p.x(), command.p.y(), command.p.z(), wall);
       if (d.was_offboard != d.px4.offboard() || now_s >= d.next_status_s) {
         publish_px4_status(d);
@@ -168,7 +171,8 @@ void Fleet::step(double dt_s, double now_s) {
       d.was_offboard = d.px4.offboard();
     } else {
       if (config_.verbose && d.failsafe.engaged() && !d.was_engaged)
-        std::printf("dronesim: '%s' failsafe: no command for %.2f s, hovering at (%.2f, %.2f, %.2f), wall clock %.3f s\n",
+        log::writef(log::Level::kWarn, "fleet",
+                    "'%s' failsafe: no command for %.2f s, hovering at (%.2f, %.2f, %.2f), wall clock %.3f s",
                     d.id.c_str(), config_.failsafe_timeout_s, command.p.x(), command.p.y(), command.p.z(), wall);
       d.was_engaged = d.failsafe.engaged();
     }

@@ -4,6 +4,8 @@
 // PX4's uXRCE-DDS bridge), follows its commands and hovers when they stop.
 #include "fleet.hpp"
 
+#include "common/log/log.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -29,7 +31,7 @@ std::vector<std::string> split(const std::string& s) {
 int main(int argc, char** argv) {
   using namespace flockxr;
   CLI::App app{"FlockXR drone simulator: simulated drones over DDS, each in its scenario entry's link profile (ros2, mavros, px4)."};
-  std::string scenario_path, world_path, drone_list;
+  std::string scenario_path, world_path, drone_list, log_level = "info";
   bool all = false, quiet = false, px4_preflight = false;
   int domain = -1;
   double failsafe_s = 0.5, run_for_s = 0.0;
@@ -44,12 +46,18 @@ int main(int argc, char** argv) {
   app.add_flag("--px4-preflight-done", px4_preflight,
                "px4 drones start armed and enter offboard at the first heartbeat (else they wait for the admin's arm and offboard)");
   app.add_flag("--quiet", quiet, "Print only the summary");
+  app.add_option("--log-level", log_level,
+                 "What goes to stderr: error, warn (failsafes, PX4 leaving offboard), info (PX4's commands) or debug")
+      ->check(CLI::IsMember({"error", "warn", "info", "debug"}))
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
-  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // each event line reaches a log file as it happens
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // each report line reaches a log file as it is printed
+  log::set_program("flockxr-dronesim");
+  log::set_level(*log::parse_level(log_level));
 
   auto loaded = sim::load_scenario(scenario_path);
   if (!loaded.scenario) {
-    std::cerr << "flockxr-dronesim: " << loaded.error << "\n";
+    log::error("dronesim", loaded.error);
     return 2;
   }
   dronesim::FleetConfig config;
@@ -62,7 +70,7 @@ int main(int argc, char** argv) {
   if (!world_path.empty()) {
     auto other = sim::load_scenario(world_path);
     if (!other.scenario) {
-      std::cerr << "flockxr-dronesim: " << other.error << "\n";
+      log::error("dronesim", other.error);
       return 2;
     }
     config.world = other.scenario->world;
@@ -71,7 +79,7 @@ int main(int argc, char** argv) {
   const auto wanted = split(drone_list);
   for (const auto& id : wanted)
     if (std::none_of(spawns.begin(), spawns.end(), [&](const sim::DroneSpawn& s) { return s.id == id; })) {
-      std::cerr << "flockxr-dronesim: --drones: '" << id << "' is not a drone of " << scenario_path << "\n";
+      log::error("dronesim", "--drones: '" + id + "' is not a drone of " + scenario_path);
       return 2;
     }
   for (std::size_t i = 0; i < spawns.size(); ++i) {
@@ -80,13 +88,13 @@ int main(int argc, char** argv) {
     if (chosen) config.drones.push_back(i);
   }
   if (config.drones.empty()) {
-    std::cerr << "flockxr-dronesim: no drone to simulate (the scenario has no `link: dds` drone; use --drones or --all)\n";
+    log::error("dronesim", "no drone to simulate (the scenario has no `link: dds` drone; use --drones or --all)");
     return 2;
   }
 
   auto opened = dronesim::Fleet::open(config);
   if (auto* why = std::get_if<std::string>(&opened)) {
-    std::cerr << "flockxr-dronesim: " << *why << "\n";
+    log::error("dds", *why);
     return 1;
   }
   auto& fleet = *std::get<std::unique_ptr<dronesim::Fleet>>(opened);

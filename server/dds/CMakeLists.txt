@@ -25,4 +25,4 @@ target_link_libraries(flockxr_dds PUBLIC flockxr_dds_types flockxr::drone flockx
 # The server's side: readers, watchdog and command writers, handing samples to drone actors,
 # and the tap that shows a recorder every sample.
 add_library(flockxr_dds_link dds_link.cpp sample_tap.cpp)
-target_link_libraries(flockxr_dds_link PUBLIC flockxr::dds flockxr::actors PRIVATE flockxr::options)
+target_link_libraries(flockxr_dds_link PUBLIC flockxr::dds flockxr::actors PRIVATE flockxr::log flockxr::options)

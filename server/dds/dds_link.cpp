@@ -1,5 +1,6 @@
 #include "dds/dds_link.hpp"
 
+#include "common/log/log.hpp"
 #include "common/messages.hpp"
 #include "dds/profile.hpp"
 #include "dds/px4_wire.hpp"
@@ -167,7 +168,8 @@ void DdsLink::accept_odometry(std::size_t i, const drone::OdometryView& odom, do
   const double age_ms = std::max(0.0, 1e3 * (wall - odom.stamp_s));
   ++odometry_age_[std::min(odometry_age_.size() - 1, static_cast<std::size_t>(age_ms / kAgeBinMs))];
   if (config_.verbose && got->presence != drone::Presence::kUnchanged)
-    std::printf("dds: drone '%s' %s\n", d.id.c_str(), got->presence == drone::Presence::kJoined ? "joined" : "rejoined");
+    log::writef(log::Level::kInfo, "dds", "drone '%s' %s", d.id.c_str(),
+                got->presence == drone::Presence::kJoined ? "joined" : "rejoined");
   caf::anon_send(d.actor, actors::odom_atom::value, got->state, got->stamp_steady_s);
 }
 
@@ -194,7 +196,7 @@ void DdsLink::take_px4_odometry(std::size_t i) {
 void DdsLink::take_px4_reports(std::size_t i) {
   Drone& d = *drones_[i];
   const auto report = [&](const std::string& text) {
-    if (config_.verbose) std::printf("dds: drone '%s': %s\n", d.id.c_str(), text.c_str());
+    if (config_.verbose) log::writef(log::Level::kInfo, "dds", "drone '%s': %s", d.id.c_str(), text.c_str());
     if (px4_reports_) px4_reports_(d.id, text);
   };
   take_tapped<px4::CommandAckMsg>(d.px4_ack, d.ack_tap, *tap_, [&](const px4::CommandAckMsg& m) {
@@ -244,7 +246,8 @@ void DdsLink::run() {
       if (config_.verbose) {
         if (const auto r = d->inbox.last_refusal(); r && !d->reported[static_cast<std::size_t>(*r)]) {
           d->reported[static_cast<std::size_t>(*r)] = true;
-          std::printf("dds: drone '%s': refused a sample (%s); further ones are counted\n", d->id.c_str(), drone::to_string(*r));
+          log::writef(log::Level::kWarn, "dds", "drone '%s': refused a sample (%s); further ones are counted", d->id.c_str(),
+                      drone::to_string(*r));
         }
       }
     }
@@ -253,10 +256,9 @@ void DdsLink::run() {
     for (auto& d : drones_) {
       if (d->inbox.check(now) != drone::Presence::kLost) continue;
       if (config_.verbose)
-        std::printf("dds: drone '%s' lost (silent for %.2f s)\n", d->id.c_str(), config_.limits.lost_after_s);
+        log::writef(log::Level::kWarn, "dds", "drone '%s' lost (silent for %.2f s)", d->id.c_str(), config_.limits.lost_after_s);
       caf::anon_send(d->actor, actors::lost_atom::value);
     }
-    std::fflush(stdout);
   }
 }
 

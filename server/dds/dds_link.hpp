@@ -25,7 +25,7 @@ struct DdsLinkConfig {
   Discovery discovery;        ///< multicast discovery and peers beyond CYCLONEDDS_URI's
   drone::LinkLimits limits;   ///< validation and the silence watchdog (lost_after_s)
   double watchdog_period_s = 0.05;  ///< how often silence is checked [s]
-  bool verbose = true;        ///< joins, losses and first refusals on stdout
+  bool verbose = true;        ///< joins, losses and first refusals logged (component "dds")
 };
 
 /// Writes a drone's command set-point (with its heading) on the drone's command topic; for a

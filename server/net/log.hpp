@@ -1,20 +1,26 @@
 #pragma once
 
+// The transport's log lines: FlockXR's one logger (common/log/log.hpp) under the component
+// "net", behind a budget of lines so that a flood of hostile connections cannot flood stderr.
+
+#include "common/log/log.hpp"
+
 #include <cstddef>
 #include <optional>
 #include <string_view>
 
 namespace flockxr::server {
 
-/// How much flockxr-server writes to stderr: each level includes the ones before it.
-enum class LogLevel { kError, kWarn, kInfo, kDebug };
+/// The logger's levels (error, warn, info, debug): each includes the ones before it.
+using LogLevel = log::Level;
 
 /// "error", "warn", "info" or "debug"; none for anything else.
-std::optional<LogLevel> parse_log_level(std::string_view name);
+inline std::optional<LogLevel> parse_log_level(std::string_view name) { return log::parse_level(name); }
 
-/// The process's level (default kInfo); lines above it are dropped before they are formatted.
-void set_log_level(LogLevel level);
-bool log_enabled(LogLevel level);
+/// The process's level (default kInfo), for every component; lines above it are dropped
+/// before they are formatted.
+inline void set_log_level(LogLevel level) { log::set_level(level); }
+inline bool log_enabled(LogLevel level) { return log::enabled(level); }
 
 /// A token bucket of log lines: `per_s` lines a second on average, `burst` at once. Counts the
 /// lines it refused, so the next line written can say how many were left out.
@@ -33,9 +39,9 @@ class LineBudget {
   std::size_t suppressed_ = 0;
 };
 
-/// Writes "flockxr-server: <level>: <text>" as one line to stderr when `level` is enabled and
-/// the process-wide budget (20 lines/s, bursts of 50) allows; thread-safe. A line written after
-/// refused ones ends with "(N lines suppressed)".
+/// Writes "flockxr-server: <level>: [net] <text>" as one line to stderr when `level` is enabled
+/// and the transport's budget (20 lines/s, bursts of 50) allows; thread-safe. A line written
+/// after refused ones ends with "(N lines suppressed)".
 void log_line(LogLevel level, std::string_view text);
 
 }  // namespace flockxr::server

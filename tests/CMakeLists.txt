@@ -47,7 +47,7 @@ add_executable(flockxr_session_tests session/control_lease_test.cpp session/admi
 target_link_libraries(flockxr_session_tests PRIVATE flockxr::session flockxr_doctest_main flockxr::options)
 doctest_discover_tests(flockxr_session_tests TEST_PREFIX "session: ")
 
-add_executable(flockxr_protocol_tests protocol/codec_test.cpp)
+add_executable(flockxr_protocol_tests protocol/codec_test.cpp protocol/server_frames_test.cpp)
 target_link_libraries(flockxr_protocol_tests PRIVATE flockxr::protocol flockxr_wire_generated flockxr_doctest_main flockxr::options)
 doctest_discover_tests(flockxr_protocol_tests TEST_PREFIX "protocol: ")
 

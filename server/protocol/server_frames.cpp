@@ -60,7 +60,8 @@ ServerFrame decode_team_state(const fb::TeamState& m) {
   out.user_force_n = vec(m.user_force());
   if (const auto* drones = m.drones()) {
     out.drones.reserve(drones->size());
-    for (const auto* d : *drones) out.drones.push_back({str(d->drone_id()), vec(d->position()), vec(d->velocity()), d->yaw_rad(), d->lost()});
+    for (const auto* d : *drones)
+      out.drones.push_back({str(d->drone_id()), vec(d->position()), vec(d->velocity()), d->yaw_rad(), d->lost()});
   }
   out.commanded = vecs(m.commanded());
   return out;
@@ -140,7 +141,8 @@ Result<ServerFrame> decode_message(const fb::Envelope& e) {
     }
     default:
       if (e.message_type() > fb::Message::MAX)
-        return Error{ErrorKind::kUnsupported, "message " + message_name(e.message_type()) + " is beyond this build's schema"};
+        return Error{ErrorKind::kUnsupported, "message type " + std::to_string(static_cast<unsigned>(e.message_type())) +
+                                                  " is beyond this build's schema"};
       return invalid_input("message type " + message_name(e.message_type()) + " is not one the server sends");
   }
 }

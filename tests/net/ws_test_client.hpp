@@ -3,6 +3,7 @@
 // one type, and say hello to the paper session.
 
 #include "protocol/messages.hpp"
+#include "protocol/server_frames.hpp"
 #include "ws_client.hpp"
 
 #include "flockxr_generated.h"
@@ -14,7 +15,8 @@
 namespace flockxr::test {
 
 /// The next frame of `type` within `timeout` (its bytes kept in `keep`, which the returned
-/// envelope points into), or null when the time passes or the server closes the connection.
+/// envelope points into), or null when the time passes, the server closes the connection or
+/// sends a frame that decode_server_frame refuses (a server bug: no test reads such bytes).
 inline const wire::Envelope* await(client::WsClient& c, wire::Message type, std::vector<std::uint8_t>& keep,
                                    std::chrono::milliseconds timeout = std::chrono::milliseconds(3000)) {
   const auto end = std::chrono::steady_clock::now() + timeout;
@@ -25,6 +27,7 @@ inline const wire::Envelope* await(client::WsClient& c, wire::Message type, std:
       continue;
     }
     keep = std::move(*f);
+    if (!protocol::decode_server_frame(keep).ok()) return nullptr;
     const auto* e = wire::GetEnvelope(keep.data());
     if (e->message_type() == type) return e;
   }

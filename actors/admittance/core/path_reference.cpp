@@ -1,7 +1,9 @@
 #include "admittance/core/path_reference.hpp"
 
 #include <algorithm>
+#include <cstddef>
 #include <limits>
+#include <vector>
 
 namespace flockxr::admittance {
 
@@ -64,11 +66,11 @@ std::optional<PlanPoint> PathReference::nearest_ahead(const Eigen::Vector3d& p) 
 
 std::optional<Eigen::Vector3d> PathReference::point_ahead(double distance_m) const {
   if (path_.empty()) return std::nullopt;
-  for (double s = s_; s < path_.duration_s(); s += step_s_) {
-    const Eigen::Vector3d p = path_.at(s).p;
-    if ((p - p_r_).norm() >= distance_m) return p;
-  }
-  return path_.at(path_.duration_s()).p;
+  // The plan every search step from p_r on, then its end; evaluated only as far as needed.
+  std::vector<double> times;
+  for (double s = s_; s < path_.duration_s(); s += step_s_) times.push_back(s);
+  times.push_back(path_.duration_s());
+  return admittance::point_ahead(times.size(), [&](std::size_t i) { return path_.at(times[i]).p; }, p_r_, distance_m);
 }
 
 Eigen::Vector3d PathReference::tangent_at(double s) const {

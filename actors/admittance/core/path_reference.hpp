@@ -4,9 +4,26 @@
 
 #include <Eigen/Core>
 
+#include <cstddef>
 #include <optional>
 
 namespace flockxr::admittance {
+
+/// The point ahead on a path, the one rule of FlockXR for "the plan's point `distance_m`
+/// ahead": of the path's `count` points from the current one on, in order (the i-th is
+/// `point(i)` [m], asked only as far as needed), the first at least `distance_m` [m] in a
+/// straight line from `from` [m]; the last of them when none is that far; none when `count` is 0.
+template <class PointAt>
+std::optional<Eigen::Vector3d> point_ahead(std::size_t count, const PointAt& point, const Eigen::Vector3d& from,
+                                           double distance_m) {
+  std::optional<Eigen::Vector3d> last;
+  for (std::size_t i = 0; i < count; ++i) {
+    const Eigen::Vector3d p = point(i);
+    if ((p - from).norm() >= distance_m) return p;
+    last = p;
+  }
+  return last;
+}
 
 /// The point of a plan nearest to a given point, with the plan's direction there.
 struct PlanPoint {
@@ -50,7 +67,8 @@ class PathReference {
   /// the first point kChordM ahead. Zero without a path or at an end at rest.
   Eigen::Vector3d direction() const { return tangent_at(s_); }
   /// The first point of the plan at least `distance_m` [m] from p_r (straight line), or the
-  /// plan's end; none without a plan.
+  /// plan's end; none without a plan. The free point_ahead over the plan sampled every search
+  /// step [s of plan time] from p_r on, then at its end.
   std::optional<Eigen::Vector3d> point_ahead(double distance_m) const;
   /// Plan time of p_r [s].
   double plan_time_s() const { return s_; }

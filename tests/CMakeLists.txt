@@ -241,9 +241,12 @@ if(FLOCKXR_BUILD_BROWSER_TESTS AND FLOCKXR_BUILD_WEB)
     ENVIRONMENT "FLOCKXR_WEB_DIST=${FLOCKXR_WEB_DIST};FLOCKXR_WEB_TEST_DIST=${FLOCKXR_WEB_TEST_DIST}")
 endif()
 
-# The experiment's metrics from what a client sees over the wire.
-add_executable(flockxr_client_tests clients/run_recorder_test.cpp)
-target_link_libraries(flockxr_client_tests PRIVATE flockxr_run_recorder flockxr_doctest_main flockxr::options)
+# The headless client's parts: the experiment's metrics from what a client sees over the wire,
+# the member's state machine, the command line and the CSV writers.
+add_executable(flockxr_client_tests clients/run_recorder_test.cpp clients/member_machine_test.cpp clients/client_options_test.cpp
+  clients/team_csv_test.cpp)
+target_link_libraries(flockxr_client_tests PRIVATE flockxr_run_recorder flockxr_headless_member flockxr_doctest_main
+  flockxr::options)
 doctest_discover_tests(flockxr_client_tests TEST_PREFIX "client: ")
 
 # doctest_discover_tests splits a test name at ';' into fragments that match no test and pass:

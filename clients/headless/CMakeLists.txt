@@ -12,6 +12,13 @@ add_library(flockxr_run_recorder run_recorder.cpp)
 target_include_directories(flockxr_run_recorder PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(flockxr_run_recorder PUBLIC flockxr_experiment_core PRIVATE flockxr::options)
 
+# The client's parts without its socket (unit-tested): the command line, the member's state
+# machine on decoded server frames, the CSV writers.
+add_library(flockxr_headless_member client_options.cpp member_machine.cpp team_csv.cpp)
+target_include_directories(flockxr_headless_member PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(flockxr_headless_member PUBLIC flockxr::protocol flockxr::sim flockxr::scenario flockxr::result
+  PRIVATE flockxr::admittance CLI11::CLI11 flockxr::options)
+
 add_executable(flockxr-client main.cpp)
-target_link_libraries(flockxr-client PRIVATE flockxr_ws_client flockxr_run_recorder flockxr::scenario flockxr_wire_generated
-  CLI11::CLI11 flockxr::options)
+target_link_libraries(flockxr-client PRIVATE flockxr_headless_member flockxr_ws_client flockxr_run_recorder flockxr::scenario
+  flockxr::options)

@@ -249,6 +249,14 @@ target_link_libraries(flockxr_client_tests PRIVATE flockxr_run_recorder flockxr_
   flockxr::options)
 doctest_discover_tests(flockxr_client_tests TEST_PREFIX "client: ")
 
+# flockxr-client against flockxr-server as processes over 127.0.0.1 (about 3 s): a refused hello
+# ends the client at once with exit 3 and the reason; without --tls a TLS server is named as such.
+add_test(NAME "net: flockxr-client exits 3 at once when its hello is refused, and names --tls against a TLS server"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/clients/client_exit_test.sh $<TARGET_FILE:flockxr-server>
+                 $<TARGET_FILE:flockxr-client> ${PROJECT_SOURCE_DIR}/deploy/scenarios/paper.yaml)
+set_tests_properties("net: flockxr-client exits 3 at once when its hello is refused, and names --tls against a TLS server"
+                     PROPERTIES TIMEOUT 90)
+
 # doctest_discover_tests splits a test name at ';' into fragments that match no test and pass:
 # such a test would never run.
 add_test(NAME "lint: no doctest test name holds a semicolon (ctest would run nothing for it)"

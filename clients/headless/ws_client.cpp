@@ -68,6 +68,10 @@ std::string WsClient::connect(const std::string& host, unsigned short port, cons
     ws.handshake(host + ":" + std::to_string(port), path, ec);
     if (ec) {
       error = "WebSocket handshake failed: " + ec.message();
+      // A refused upgrade is an HTTP answer (a websocket error); a reset, an end of stream or
+      // an answer that is not HTTP is what a TLS server gives a plain request.
+      if (!tls && ec.category() != make_error_code(websocket::error::upgrade_declined).category())
+        error += " (the server may speak TLS: try --tls for wss://)";
       return;
     }
     ws.binary(true);

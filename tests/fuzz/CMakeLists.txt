@@ -1,6 +1,7 @@
 # libFuzzer targets (FLOCKXR_BUILD_FUZZERS, clang, built by scripts/fuzz.sh into build-fuzz/).
 # Each links libFuzzer's main; the FlockXR libraries under them carry coverage, ASan and UBSan
-# through flockxr_options (cmake/FlockxrSanitizers.cmake). Seeds: corpus/<target>/.
+# through flockxr_options (cmake/FlockxrSanitizers.cmake). Seeds: corpus/<target>/, and for the
+# scenario target the real deploy/scenarios/*.yaml, copied at build time (below).
 function(flockxr_add_fuzzer name)
   add_executable(flockxr_fuzz_${name} ${name}_fuzzer.cpp)
   target_include_directories(flockxr_fuzz_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -11,6 +12,23 @@ endfunction()
 flockxr_add_fuzzer(protocol flockxr::protocol)
 flockxr_add_fuzzer(dds_sample flockxr::dds)
 flockxr_add_fuzzer(scenario flockxr::scenario)
+# Its seeds are the real scenario files, copied at build time into the fuzz build's own corpus
+# folder (build-fuzz/corpus/scenario/, which scripts/fuzz.sh passes to the fuzzer beside the
+# tree's seeds in corpus/scenario/): they never go stale. A `base:` is made absolute.
+file(GLOB flockxr_fuzz_scenario_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/deploy/scenarios/*.yaml)
+set(flockxr_fuzz_scenario_seeds)
+foreach(file ${flockxr_fuzz_scenario_files})
+  get_filename_component(name ${file} NAME)
+  set(seed ${PROJECT_BINARY_DIR}/corpus/scenario/deploy-${name})
+  add_custom_command(OUTPUT ${seed}
+    COMMAND ${CMAKE_COMMAND} -DIN=${file} -DOUT=${seed} -DBASE_DIR=${PROJECT_SOURCE_DIR}/deploy/scenarios
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/scenario_seed.cmake
+    DEPENDS ${file} ${CMAKE_CURRENT_SOURCE_DIR}/scenario_seed.cmake
+    COMMENT "fuzz seed: deploy/scenarios/${name}")
+  list(APPEND flockxr_fuzz_scenario_seeds ${seed})
+endforeach()
+add_custom_target(flockxr_fuzz_scenario_corpus DEPENDS ${flockxr_fuzz_scenario_seeds})
+add_dependencies(flockxr_fuzz_scenario flockxr_fuzz_scenario_corpus)
 # The server's loader and router are built from their own sources, without the libraries
 # they sit in (flockxr_server_config, flockxr_net): those would bring the Beast and CAF
 # translation units, the slowest of the build, into the fuzz build for code never fuzzed.

@@ -106,6 +106,21 @@ if (page.alignment === null) {
   stage.renderer.xr.addEventListener('sessionend', () => stage.setAlignment(alignment));
 }
 
+/** The newest team state not drawn yet (null: the scene shows the newest). */
+let pendingTeam: Extract<ServerEvent, { kind: 'team' }> | null = null;
+
+/** Draws the newest team state received since the last frame, if any. */
+function drawPendingTeam(): void {
+  const event = pendingTeam;
+  if (event === null) return;
+  pendingTeam = null;
+  lastTeam = { timeS: event.timeS, drones: event.drones.map((d) => ({ id: d.id, ...d.position })).sort((a, b) => (a.id < b.id ? -1 : a.id > b.id ? 1 : 0)) };
+  drones.update(event.drones);
+  autopilot.setDrones(drones.ids);
+  overlays.team(event.barycenter, event.migrationPoint, event.userForce, event.commanded);
+  hud.teamSummary(event.drones.length, drones.lostCount(), voxels.size, overlays.planPoints);
+}
+
 function onEvent(event: ServerEvent): void {
   if (hud.replay !== null) seekReplies.frame(event.kind);
   switch (event.kind) {
@@ -118,12 +133,9 @@ function onEvent(event: ServerEvent): void {
       break;
     case 'team':
       teamUpdates++;
-      lastTeam = { timeS: event.timeS, drones: event.drones.map((d) => ({ id: d.id, ...d.position })).sort((a, b) => (a.id < b.id ? -1 : a.id > b.id ? 1 : 0)) };
       barycenter = event.barycenter;
-      drones.update(event.drones);
-      autopilot.setDrones(drones.ids);
-      overlays.team(event.barycenter, event.migrationPoint, event.userForce, event.commanded);
-      hud.teamSummary(event.drones.length, drones.lostCount(), voxels.size, overlays.planPoints);
+      // Drawn once per frame, the newest only: a replay at 4x brings 200 team states a second.
+      pendingTeam = event;
       break;
     case 'snapshot':
       voxels.snapshot(event.version, event.resolutionM, event.keys);
@@ -200,6 +212,7 @@ function clearState(kind: SeekStateKind): void {
       overlays.path([]);
       break;
     case 'team':
+      pendingTeam = null;
       drones.update([]);
       overlays.clearTeam();
       lastTeam = null;
@@ -373,6 +386,7 @@ function xrPanelLines(): string[] {
 const frames = new FrameStats();
 stage.renderer.setAnimationLoop((timeMs: number) => {
   frames.tick(timeMs);
+  drawPendingTeam();
   const now = performance.now();
   session.tick(now);
   if (stage.renderer.xr.isPresenting) {

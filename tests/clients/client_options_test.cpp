@@ -36,7 +36,7 @@ TEST_CASE("the defaults: a spectator of the session 'paper' on 127.0.0.1:8080 fo
   CHECK_FALSE(o.reconnect);
 }
 
-TEST_CASE("a script implies taking control; roles, tokens and drone actions are read") {
+TEST_CASE("a script implies taking control, and roles, tokens and drone actions are read") {
   const auto c = parse({"--role", "admin", "--token", "s3cret", "--session", "lab", "--script", "paper.yaml", "--metrics",
                         "m.csv", "--drone-action", "drone0:arm", "--drone-action", "drone1:hold", "--port", "9001"});
   REQUIRE(c.options.has_value());

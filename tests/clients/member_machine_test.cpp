@@ -129,7 +129,7 @@ TEST_CASE("control held by the member is kept alive every 0.5 s and released on 
   CHECK(m.on_frame(free).lines == std::vector<std::string>{"control: free (epoch 5), takeover requested"});
 }
 
-TEST_CASE("a status line each second unless quiet; control lines only when not quiet") {
+TEST_CASE("a status line each second unless quiet, and control lines only when not quiet") {
   const auto t0 = MemberMachine::Clock::now();
   MemberMachine m(operator_plan(false), nullptr, t0);
   m.on_frame(welcome(7));
@@ -186,7 +186,7 @@ TEST_CASE("holding control, the script drives the marker along the plan on each 
   CHECK_FALSE(m.marker_moved());
 }
 
-TEST_CASE("an Unauthorized or VersionMismatch error before the welcome is a refusal; after it, or another code, is not") {
+TEST_CASE("an Unauthorized or VersionMismatch error before the welcome is a refusal, but not after it or with another code") {
   const auto t0 = MemberMachine::Clock::now();
   MemberMachine refused(operator_plan(), nullptr, t0);
   const auto r = refused.on_frame(protocol::ProtocolError{protocol::ErrorCode::kUnauthorized, "no session named 'nope'"});

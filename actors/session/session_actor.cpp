@@ -207,10 +207,8 @@ caf::behavior session_actor(caf::event_based_actor* self, SessionConfig config, 
   return {
       [=](join_atom, const caf::actor& member, const protocol::Hello& hello) -> session::MemberId {
         auto& s = *state;
-        if (hello.protocol_version != protocol::kProtocolVersion) {
-          send_error(self, member, protocol::ErrorCode::kVersionMismatch,
-                     "protocol version " + std::to_string(hello.protocol_version) + " is not the server's " +
-                         std::to_string(protocol::kProtocolVersion));
+        if (auto why = protocol::version_mismatch(hello.protocol_version); !why.empty()) {
+          send_error(self, member, protocol::ErrorCode::kVersionMismatch, std::move(why));
           return 0;
         }
         if (hello.session != s.config.name) {

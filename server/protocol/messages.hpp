@@ -17,6 +17,13 @@ namespace flockxr::protocol {
 /// The protocol version this build speaks (Envelope.protocol_version).
 inline constexpr std::uint16_t kProtocolVersion = 1;
 
+/// Empty when a hello of protocol `version` is understood here; otherwise why not (the reason
+/// of a VersionMismatch refusal).
+inline std::string version_mismatch(std::uint16_t version) {
+  if (version == kProtocolVersion) return {};
+  return "protocol version " + std::to_string(version) + " is not the server's " + std::to_string(kProtocolVersion);
+}
+
 /// Error codes on the wire (schema/flockxr.fbs ErrorCode).
 enum class ErrorCode : std::uint16_t {
   kBadFrame = 0,

@@ -46,6 +46,14 @@ protocol::Frame team_state(double t, double x) {
   return protocol::encode_team_state(s);
 }
 
+/// A recorder writing into `dir` with `config` (its directory set to `dir`).
+std::unique_ptr<recording::SessionRecorder> start_recorder(const TempDir& dir, recording::RecordingConfig config = {}) {
+  config.directory = dir.path.string();
+  auto started = recording::SessionRecorder::start(config, info());
+  REQUIRE_MESSAGE(started.ok(), (started.ok() ? "" : started.error().reason));
+  return std::move(*started);
+}
+
 std::unique_ptr<mcap::Reader> open_reader(const std::string& path) {
   auto r = mcap::Reader::open(path);
   REQUIRE_MESSAGE(r.ok(), (r.ok() ? "" : r.error().reason));
@@ -56,11 +64,8 @@ std::unique_ptr<mcap::Reader> open_reader(const std::string& path) {
 
 TEST_CASE("a recording holds every frame, command and link sample on its topic, with the scenario and settings") {
   TempDir dir;
-  recording::RecordingConfig config;
-  config.directory = dir.path.string();
-  auto started = recording::SessionRecorder::start(config, info());
-  REQUIRE(started.ok());
-  auto& recorder = **started;
+  const auto started = start_recorder(dir);
+  auto& recorder = *started;
   CHECK(fs::path(recorder.path()).filename().string().rfind("paper_", 0) == 0);
   for (int i = 0; i < 100; ++i) recorder.frame(team_state(0.02 * i, 0.01 * i));
   recorder.frame(protocol::encode_plan({1, 0.5, {{0, 0, 1}, {1, 0, 1}}, "ok"}));
@@ -113,12 +118,10 @@ TEST_CASE("a recording holds every frame, command and link sample on its topic, 
 TEST_CASE("the size limit ends a recording with a complete file and says why, once") {
   TempDir dir;
   recording::RecordingConfig config;
-  config.directory = dir.path.string();
   config.max_bytes = 1 << 20;
   config.compression = recording::ChunkCompression::kNone;  // so that the limit is reached
-  auto started = recording::SessionRecorder::start(config, info());
-  REQUIRE(started.ok());
-  auto& recorder = **started;
+  const auto started = start_recorder(dir, config);
+  auto& recorder = *started;
   std::atomic<int> told{0};
   std::string reason;
   recorder.on_stopped([&](const std::string& why) {
@@ -152,11 +155,8 @@ TEST_CASE("a directory that cannot be made refuses the recording with the reason
 
 TEST_CASE("a seek rebuilds the map from the last snapshot and the deltas after it, and playback hands out the chain") {
   TempDir dir;
-  recording::RecordingConfig config;
-  config.directory = dir.path.string();
-  auto started = recording::SessionRecorder::start(config, info());
-  REQUIRE(started.ok());
-  auto& recorder = **started;
+  const auto started = start_recorder(dir);
+  auto& recorder = *started;
   const double res = 0.1;
   using map::VoxelKey;
   recorder.frame(protocol::encode_snapshot(5, res, {VoxelKey{1, 1, 1}, VoxelKey{2, 2, 2}}));

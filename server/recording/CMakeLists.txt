@@ -14,7 +14,7 @@ add_custom_command(
   DEPENDS ${PROJECT_SOURCE_DIR}/schema/flockxr.fbs ${CMAKE_CURRENT_SOURCE_DIR}/embed_file.cmake
   COMMENT "flatc --schema -b: schema/flockxr.fbs -> flockxr.bfbs (embedded)")
 
-add_library(flockxr_recording session_recorder.cpp topics.cpp ${bfbs_dir}/wire_schema_bytes.cpp)
+add_library(flockxr_recording recording_config.cpp session_recorder.cpp topics.cpp ${bfbs_dir}/wire_schema_bytes.cpp)
 add_library(flockxr::recording ALIAS flockxr_recording)
 target_include_directories(flockxr_recording PUBLIC ${PROJECT_SOURCE_DIR}/server)
 target_link_libraries(flockxr_recording PUBLIC flockxr::protocol flockxr::result flockxr::mcap Threads::Threads

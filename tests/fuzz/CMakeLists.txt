@@ -34,7 +34,8 @@ add_dependencies(flockxr_fuzz_scenario flockxr_fuzz_scenario_corpus)
 # translation units, the slowest of the build, into the fuzz build for code never fuzzed.
 find_package(yaml-cpp REQUIRED)
 flockxr_add_fuzzer(server_config flockxr::scenario flockxr::drone flockxr::session yaml-cpp)
-target_sources(flockxr_fuzz_server_config PRIVATE ${PROJECT_SOURCE_DIR}/server/config/server_config.cpp)
+target_sources(flockxr_fuzz_server_config PRIVATE ${PROJECT_SOURCE_DIR}/server/config/server_config.cpp
+  ${PROJECT_SOURCE_DIR}/server/recording/recording_config.cpp)
 target_include_directories(flockxr_fuzz_server_config PRIVATE ${PROJECT_SOURCE_DIR}/server ${PROJECT_SOURCE_DIR}/actors)
 target_compile_definitions(flockxr_fuzz_server_config PRIVATE FLOCKXR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 flockxr_add_fuzzer(http_routes)

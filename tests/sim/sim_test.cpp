@@ -311,6 +311,11 @@ TEST_CASE("errors in a scenario with a base name the file that holds the key, th
   dir.write("broken.yaml", "goal: [1, 2\n");
   r = load_scenario(dir.write("derived.yaml", "base: broken.yaml\n"));
   CHECK(r.error.find((dir.path / "broken.yaml").string() + ": ") == 0);
+
+  // A base name the file system refuses (longer than NAME_MAX): an error, not an exception
+  // (the scenario fuzzer's crash of 2026-12-18).
+  r = load_scenario(dir.write("derived.yaml", "base: /tmp/" + std::string(300, 'x') + "/paper.yaml\n"));
+  CHECK(r.error.find("cannot be opened") != std::string::npos);
 }
 
 TEST_CASE("a scenario's repulsion block sets eq. 3's profile of both F_rep and the planner's J_c") {

@@ -106,7 +106,10 @@ YAML::Node load_chain(const std::string& text, const std::string& origin, std::v
       if (static_cast<int>(seen.size()) > kMaxBaseDepth)
         s.fail("base", "bases nest more than " + std::to_string(kMaxBaseDepth) + " deep");
       base_text = read_file(path);
-      if (base_text.empty() && !std::filesystem::is_regular_file(path))
+      // The error_code overload: a name the file system refuses (too long, ...) is a file that
+      // cannot be opened, never an exception that ends the program.
+      std::error_code regular_ec;
+      if (base_text.empty() && !std::filesystem::is_regular_file(path, regular_ec))
         s.fail("base", "'" + path.string() + "' cannot be opened");
       seen.push_back(canonical);
     } catch (const ConfigError& e) {

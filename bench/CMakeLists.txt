@@ -8,3 +8,4 @@ add_executable(flockxr-bench
 target_link_libraries(flockxr-bench PRIVATE flockxr::map flockxr::planner flockxr::sim flockxr::team flockxr::mcap octomap
   benchmark::benchmark benchmark::benchmark_main flockxr::options)
 add_subdirectory(load)
+add_subdirectory(replay)

@@ -3,5 +3,5 @@ find_package(CLI11 REQUIRED)
 add_executable(flockxr-load load_bench.cpp)
 target_compile_definitions(flockxr-load PRIVATE
   FLOCKXR_DEFAULT_SCENARIO="${PROJECT_SOURCE_DIR}/deploy/scenarios/paper.yaml")
-target_link_libraries(flockxr-load PRIVATE flockxr_embedded flockxr_net flockxr_ws_client flockxr_wire_generated
+target_link_libraries(flockxr-load PRIVATE flockxr_embedded flockxr::recording flockxr::mcap flockxr_net flockxr_ws_client flockxr_wire_generated
   CLI11::CLI11 flockxr::options)

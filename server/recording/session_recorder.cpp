@@ -72,9 +72,14 @@ struct SessionRecorder::Impl {
   RecorderCounters counters;
   std::thread thread;
 
+  /// Queued bytes that wake the writer before its flush period ends [bytes]: the caller never
+  /// wakes it per message (a wake per frame cost the session's thread a context switch).
+  static constexpr std::size_t kWakeBytes = 256u << 10;
+
   /// Queues an item of `bytes`, or counts it dropped.
   void push(std::size_t bytes, Item item) {
     if (failed) return;
+    bool wake_now;
     {
       std::lock_guard lock(mutex);
       if (stopping) return;
@@ -84,8 +89,9 @@ struct SessionRecorder::Impl {
       }
       queued_bytes += bytes;
       queue.push_back(std::move(item));
+      wake_now = queued_bytes >= kWakeBytes && queued_bytes - bytes < kWakeBytes;
     }
-    wake.notify_one();
+    if (wake_now) wake.notify_one();
   }
 
   /// Ends the recording early: tells the owner once, drops what waits.
@@ -141,23 +147,25 @@ struct SessionRecorder::Impl {
       bool done;
       {
         std::unique_lock lock(mutex);
-        wake.wait_until(lock, next_flush, [&] { return !queue.empty() || stopping; });
+        wake.wait_until(lock, next_flush, [&] { return queued_bytes >= kWakeBytes || stopping; });
         batch.swap(queue);
         queued_bytes = 0;
         done = stopping;
       }
+      std::uint64_t written = 0;
       for (const auto& item : batch) {
         if (failed) break;
         if (auto r = write(item); !r) {
           fail("recording " + writer_path + " stopped: " + r.error().reason);
           break;
         }
-        std::lock_guard lock(mutex);
-        ++counters.messages_written;
+        ++written;
+        if (writer->bytes_written() + writer->buffered_bytes() >= config.max_bytes) break;
       }
       batch.clear();
       {
-        std::lock_guard lock(mutex);
+        std::lock_guard lock(mutex);  // once per batch: the session's pushes never wait on a write
+        counters.messages_written += written;
         counters.bytes_written = writer->bytes_written();
       }
       if (!failed && writer->bytes_written() + writer->buffered_bytes() >= config.max_bytes) {

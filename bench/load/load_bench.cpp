@@ -11,6 +11,7 @@
 // well, the recording is switched on and off within the one run (windows of 0.5-1.5 S drawn at
 // random), and a row is printed for each phase: a comparison that the machine's drifting load
 // touches alike; the tap's broadcast() on the session's thread is timed too.
+#include "../measure.hpp"
 #include "embedded/embedded_session.hpp"
 #include "embedded/recording_tap.hpp"
 #include "mcap/reader.hpp"
@@ -46,15 +47,9 @@ using namespace flockxr;
 namespace fb = flockxr::wire;
 using namespace std::chrono_literals;
 
+using namespace flockxr::bench;
+
 namespace {
-
-double steady_s() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
-
-double thread_cpu_s() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
 
 double process_cpu_s() {
   timespec t{};
@@ -68,15 +63,6 @@ std::uint64_t unix_now_ns() {
 }
 
 /// The process's threads (ids under /proc/self/task).
-std::set<long> thread_ids() {
-  std::set<long> out;
-  if (DIR* d = opendir("/proc/self/task")) {
-    while (const dirent* e = readdir(d))
-      if (e->d_name[0] != '.') out.insert(std::atol(e->d_name));
-    closedir(d);
-  }
-  return out;
-}
 
 /// utime + stime of thread `tid` of this process [s] (/proc, clock ticks); NAN when unknown.
 double task_cpu_s(long tid) {
@@ -105,12 +91,6 @@ long task_sleeps(long tid) {
   while (tid > 0 && std::getline(in, line))
     if (line.rfind("voluntary_ctxt_switches:", 0) == 0) return std::atol(line.c_str() + 24);
   return -1;
-}
-
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5))];
 }
 
 struct Totals {

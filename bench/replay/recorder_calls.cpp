@@ -3,6 +3,7 @@
 // 10-drone TeamState frames (783 bytes, as a live session's) at --rate per second from one
 // thread for --duration seconds. Prints the call's p50/p99/max (wall), the caller's CPU in it, and
 // how often the recorder's writer thread went to sleep (voluntary context switches) per message.
+#include "../measure.hpp"
 #include "protocol/codec.hpp"
 #include "recording/session_recorder.hpp"
 
@@ -24,25 +25,9 @@
 
 using namespace flockxr;
 
+using namespace flockxr::bench;
+
 namespace {
-
-double steady_s() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
-
-double thread_cpu_s() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
-
-std::set<long> thread_ids() {
-  std::set<long> out;
-  if (DIR* d = opendir("/proc/self/task")) {
-    while (const dirent* e = readdir(d))
-      if (e->d_name[0] != '.') out.insert(std::atol(e->d_name));
-    closedir(d);
-  }
-  return out;
-}
 
 long task_sleeps(long tid) {
   std::ifstream in("/proc/self/task/" + std::to_string(tid) + "/status");
@@ -50,12 +35,6 @@ long task_sleeps(long tid) {
   while (tid > 0 && std::getline(in, line))
     if (line.rfind("voluntary_ctxt_switches:", 0) == 0) return std::atol(line.c_str() + 24);
   return -1;
-}
-
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5))];
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 // frames_between() in 20 ms steps (the replay actor's tick) at 1x and 4x, i.e. the replay's CPU
 // per viewer per second of playback. `--recording FILE` measures an existing recording instead
 // (and describes it: messages, bytes and map sizes per topic).
+#include "../measure.hpp"
 #include "map/core/voxel_key.hpp"
 #include "mcap/reader.hpp"
 #include "mcap/writer.hpp"
@@ -43,21 +44,9 @@
 using namespace flockxr;
 namespace topic = recording::topic;
 
+using namespace flockxr::bench;
+
 namespace {
-
-double steady_s() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
-
-double thread_cpu_s() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
-
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5))];
-}
 
 std::string stats(const std::vector<double>& ms) {
   char out[160];

@@ -5,6 +5,7 @@
 // play at the end), so that a short recording can be watched at 4x for longer than it lasts.
 // Prints one table row: viewers, speed, server CPU [% of one core], and per viewer team states,
 // frames and bytes per second.
+#include "../measure.hpp"
 #include "protocol/codec.hpp"
 #include "protocol/server_frames.hpp"
 #include "ws_client.hpp"
@@ -27,9 +28,9 @@
 using namespace flockxr;
 using namespace std::chrono_literals;
 
-namespace {
+using namespace flockxr::bench;
 
-double steady_s() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+namespace {
 
 /// utime + stime of process `pid` [s] (/proc/<pid>/stat, clock ticks); NAN when unknown.
 double process_cpu_s(long pid) {

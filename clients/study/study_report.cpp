@@ -120,7 +120,9 @@ std::pair<double, double> mean_sd(const std::vector<const RunResult*>& runs, std
 }
 
 struct ConditionSummary {
-  std::size_t runs = 0, reached = 0, collided = 0;
+  std::size_t runs = 0, reached = 0, collided = 0, near_collided = 0;
+  /// The run whose two closest drones came closest to each other.
+  const RunResult* closest_pair = nullptr;
   double worst_clearance_m = std::numeric_limits<double>::infinity();
   /// The smallest Metrics::min_clearance_margin_m of any run [m].
   double worst_margin_m = std::numeric_limits<double>::infinity();
@@ -132,10 +134,22 @@ ConditionSummary summarize(const std::vector<const RunResult*>& runs) {
     ++s.runs;
     s.reached += r->metrics.reached_goal > 0.5;
     s.collided += r->collided;
+    s.near_collided += r->near_collision;
+    if (!s.closest_pair || r->metrics.min_inter_agent_distance_m < s.closest_pair->metrics.min_inter_agent_distance_m)
+      s.closest_pair = r;
     s.worst_clearance_m = std::min(s.worst_clearance_m, r->metrics.min_obstacle_distance_m);
     s.worst_margin_m = std::min(s.worst_margin_m, r->metrics.min_clearance_margin_m);
   }
   return s;
+}
+
+/// "0.41 m (drones 0-2 at 12.3 s, two_columns 20, seed 3)" for the closest pair of `s`.
+std::string closest_pair_cell(const ConditionSummary& s) {
+  if (!s.closest_pair) return "-";
+  const RunResult& r = *s.closest_pair;
+  return fmt(r.metrics.min_inter_agent_distance_m) + " m (drones " + std::to_string(r.closest_pair_a) + "-" +
+         std::to_string(r.closest_pair_b) + " at " + fmt(r.closest_pair_t_s, 1) + " s, " + sim::to_string(r.kind) + " " +
+         std::to_string(r.scene) + ", seed " + std::to_string(r.seed) + ")";
 }
 
 std::string write_paired_plots(const std::string& dir, const std::vector<Pair>& pairs) {
@@ -272,10 +286,16 @@ std::string write_family_report(const std::string& dir, const std::vector<sim::S
   const auto base = summarize(by_condition[0]), shared = summarize(by_condition[1]);
   md << "# Scene family study\n\n`" << command << "`\n\n" << scenes.size() << " scenes, " << pairs.size()
      << " pairs of runs (baseline: J_usr off; shared: J_usr on; the same scene, operator model and seed).\n"
-     << "Collision: a drone centre closer than " << fmt(kCollisionDistanceM, 2) << " m to the true surface.\n\n"
+     << "Collision: a drone centre closer than " << fmt(kCollisionDistanceM, 2)
+     << " m to the true surface. Near collision: two drone centres closer than the scenario's floor, "
+        "2 team.drone_radius_m + team.separation_margin_m.\n\n"
      << "## Per condition\n\n| | baseline | shared |\n|---|---|---|\n"
      << "| reached the goal | " << base.reached << "/" << base.runs << " | " << shared.reached << "/" << shared.runs << " |\n"
      << "| runs with a collision | " << base.collided << " | " << shared.collided << " |\n"
+     << "| runs with a drone-to-drone near collision (< " << fmt(runs.empty() ? 0.0 : runs.front().separation_floor_m)
+     << " m) | " << base.near_collided << " | " << shared.near_collided << " |\n"
+     << "| closest two drones in any run, centre to centre | " << closest_pair_cell(base) << " | "
+     << closest_pair_cell(shared) << " |\n"
      << "| smallest distance to obstacles in any run [m] | " << fmt(base.worst_clearance_m) << " | "
      << fmt(shared.worst_clearance_m) << " |\n"
      << "| smallest margin over the planner's clearance minus the team's spread in any run [m] | "

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <limits>
 #include <mutex>
 #include <thread>
 
@@ -27,6 +28,21 @@ RunResult fly(const Job& job) {
   r.seed = job.seed;
   r.metrics = experiment::compute_metrics(log);
   r.collided = r.metrics.min_obstacle_distance_m < kCollisionDistanceM;
+  r.separation_floor_m = team::separation_floor_m(job.scenario.control.team);
+  r.near_collision = r.metrics.min_inter_agent_distance_m < r.separation_floor_m;
+  double closest = std::numeric_limits<double>::infinity();
+  for (const auto& s : log.samples) {
+    // pair_distance_m lists (0,1), (0,2), ..., (1,2), ...
+    std::size_t k = 0;
+    for (std::size_t a = 0; a < s.drones.size(); ++a)
+      for (std::size_t b = a + 1; b < s.drones.size(); ++b, ++k)
+        if (k < s.pair_distance_m.size() && s.pair_distance_m[k] < closest) {
+          closest = s.pair_distance_m[k];
+          r.closest_pair_a = a;
+          r.closest_pair_b = b;
+          r.closest_pair_t_s = s.t_s;
+        }
+  }
   r.suggested_at_s = person.suggested_at_s();
   if (person.safer_route()) r.safer_route = person.safer_route()->points;
   if (person.suggestion()) r.suggestion = person.suggestion()->head<2>();

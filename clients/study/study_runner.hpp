@@ -39,6 +39,13 @@ struct RunResult {
   unsigned seed = 1;
   experiment::Metrics metrics;
   bool collided = false;        ///< min obstacle distance below kCollisionDistanceM
+  /// The scenario's drone-to-drone floor, team::separation_floor_m [m].
+  double separation_floor_m = 0.0;
+  /// Two drones came closer than separation_floor_m, centre to centre.
+  bool near_collision = false;
+  /// The two drones (indices) that came closest to each other, and when [s].
+  std::size_t closest_pair_a = 0, closest_pair_b = 0;
+  double closest_pair_t_s = 0.0;
   double suggested_at_s = -1.0;  ///< when the operator suggested the safer route; < 0: never
   std::size_t plans = 0, failed_plans = 0;
   std::vector<Eigen::Vector2d> path;  ///< the barycentre every 0.5 s [m]

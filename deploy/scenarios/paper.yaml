@@ -100,6 +100,8 @@ team:                            # eq. 5-6, Section IV-B
   agent_mass_kg: 1.5
   obstacle_standoff_m: 0.2       # no command approaches a known voxel faster than it can stop this far from it
   standoff_brake_mps2: 0.75      # ... braking at this (at most max_accel_mps2; the rest is for obstacles seen late)
+  drone_radius_m: 0.15           # one drone's body with its propellers [m] (a compact 1.5 kg quadrotor, the paper's class)
+  separation_margin_m: 0.1       # room between two bodies [m]: no two drones closer than 2 x 0.15 + 0.1 = 0.4 m, centre to centre
 
 dynamics:                        # each drone's own flight controller and response
   position_gain: 4.0

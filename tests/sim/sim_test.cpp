@@ -155,6 +155,21 @@ TEST_CASE("the operator model's suggestion and the team's standoff are scenario 
   CHECK(r.error.find("team: standoff_brake_mps2 must be > 0 and at most max_accel_mps2") != std::string::npos);
 }
 
+TEST_CASE("the drone radius and the separation margin are scenario keys: the floor between drones, checked with reasons") {
+  const std::string head = "goal: [1, 2, 3]\ndrones: [{position: [0, 0, 1]}]\n";
+  auto r = parse_scenario(head + "team: {drone_radius_m: 0.25, separation_margin_m: 0.05}\n");
+  REQUIRE_MESSAGE(r.scenario.has_value(), r.error);
+  CHECK(r.scenario->control.team.drone_radius_m == 0.25);
+  CHECK(flockxr::team::separation_floor_m(r.scenario->control.team) == doctest::Approx(0.55));
+  r = parse_scenario(head);
+  REQUIRE(r.scenario);
+  CHECK(flockxr::team::separation_floor_m(r.scenario->control.team) == doctest::Approx(0.4));
+  r = parse_scenario(head + "team: {drone_radius_m: -0.1}\n");
+  CHECK(r.error.find("team: drone_radius_m and separation_margin_m must be >= 0") != std::string::npos);
+  r = parse_scenario(head + "team: {drone_radius_m: 0.7, separation_margin_m: 0.2}\n");
+  CHECK(r.error.find("must be below desired_distance_m") != std::string::npos);
+}
+
 TEST_CASE("a drone's link is sim by default or dds, and a DDS drone's id must name topics") {
   auto r = parse_scenario("goal: [1, 2, 3]\ndrones: [{id: a, position: [0, 0, 1]}, {id: b, position: [1, 0, 1], link: dds}]\n");
   REQUIRE_MESSAGE(r.scenario.has_value(), r.error);

@@ -26,7 +26,19 @@ struct TeamConfig {
   /// The deceleration the standoff plans its stops with [m/s^2], at most max_accel_mps2: the
   /// rest of max_accel_mps2 is left for an obstacle seen late.
   double standoff_brake_mps2 = 0.75;
+  /// Radius of one drone's body, propellers included [m]: two drones touch at twice it, centre
+  /// to centre. 0.15 m is a compact quadrotor of the paper's class (1.5 kg, 4:1 thrust to
+  /// weight, a Jetson and a D455 on a frame about 0.3 m across), and the study's collision
+  /// distance from an obstacle (centre to true surface).
+  double drone_radius_m = 0.15;
+  /// Room kept between two drones' bodies [m]: no two drones come closer than
+  /// separation_floor_m() = 2 drone_radius_m + separation_margin_m, centre to centre (the
+  /// team law's separation layer, hold_separation). A floor of 0 switches the layer off.
+  double separation_margin_m = 0.1;
 };
+
+/// The closest two drones may come, centre to centre [m]: 2 drone_radius_m + separation_margin_m.
+inline double separation_floor_m(const TeamConfig& c) { return 2.0 * c.drone_radius_m + c.separation_margin_m; }
 
 /// Empty when usable, otherwise the reason.
 const char* validate(const TeamConfig& config);

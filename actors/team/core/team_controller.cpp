@@ -23,6 +23,10 @@ const char* validate(const TeamConfig& c) {
   if (!std::isfinite(c.obstacle_standoff_m)) return "obstacle_standoff_m must be finite";
   if (!positive(c.standoff_brake_mps2) || c.standoff_brake_mps2 > c.max_accel_mps2)
     return "standoff_brake_mps2 must be > 0 and at most max_accel_mps2";
+  if (!non_negative(c.drone_radius_m) || !non_negative(c.separation_margin_m))
+    return "drone_radius_m and separation_margin_m must be >= 0";
+  if (separation_floor_m(c) >= c.desired_distance_m)
+    return "2 drone_radius_m + separation_margin_m must be below desired_distance_m";
   return "";
 }
 

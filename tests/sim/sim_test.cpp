@@ -186,7 +186,8 @@ TEST_CASE("scenario errors name the key and the reason") {
   CHECK_FALSE(r.scenario);
   CHECK(r.error.find("planner.v_max_mps: expected a number") != std::string::npos);
   r = parse_scenario("goal: [1, 2, 3]\ndrones: [{position: [0, 0, 1]}]\nplaner: {}\n");
-  CHECK(r.error.find("planer: is not a known key") != std::string::npos);
+  CHECK(r.error.find("planer: is not a known key (did you mean planner?); expected one of: admittance, agent_repulsion, base,") !=
+        std::string::npos);
   r = parse_scenario("drones: [{position: [0, 0, 1]}]\n");
   CHECK(r.error.find("goal: is required") != std::string::npos);
   r = parse_scenario("goal: [1, 2]\ndrones: [{position: [0, 0, 1]}]\n");
@@ -309,7 +310,8 @@ TEST_CASE("errors in a scenario with a base name the file that holds the key, th
 
   dir.write("base.yaml", kBase);
   r = load_scenario(dir.write("derived.yaml", "base: base.yaml\nplanner:\n  rho_usr: 0.0\n  tau: 1\n"));
-  CHECK(r.error == path + ": planner.tau: is not a known key (line 4)");
+  CHECK(r.error.rfind(path + ": planner.tau: is not a known key (did you mean tau_s?); expected one of: a_max_mps2, control, ", 0) == 0);
+  CHECK(r.error.find(", v_max_mps, z_max_m, z_min_m (line 4)") != std::string::npos);
 
   r = load_scenario(dir.write("derived.yaml", "# a comment\nbase: nope.yaml\n"));
   CHECK(r.error.find(path + ": base: '") == 0);

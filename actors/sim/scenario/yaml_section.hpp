@@ -6,12 +6,14 @@
 #include <Eigen/Core>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace flockxr::config {
 
@@ -23,6 +25,46 @@ struct ConfigError : std::runtime_error {
   /// several files can name the file that holds it.
   YAML::Node node;
 };
+
+/// Edits (insertions, deletions, substitutions) that turn `a` into `b`.
+inline std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+/// What an unknown `key` is told: "is not a known key (did you mean K?); expected one of: A, B",
+/// with the nearest of `known` (fewest edits) when it is close (one starts with the other, or
+/// at most a third of its letters differ) and every key of `known` in order.
+inline std::string unknown_key_message(const std::string& key, const std::set<std::string>& known) {
+  std::string message = "is not a known key";
+  if (known.empty()) return message + "; this mapping takes no keys";
+  const std::string* nearest = nullptr;
+  std::size_t best = 0;
+  for (const auto& k : known)
+    if (const std::size_t d = edit_distance(key, k); !nearest || d < best) {
+      nearest = &k;
+      best = d;
+    }
+  const bool prefix = key.size() >= 3 && (nearest->rfind(key, 0) == 0 || key.rfind(*nearest, 0) == 0);
+  if (prefix || best <= std::max<std::size_t>(2, nearest->size() / 3)) message += " (did you mean " + *nearest + "?)";
+  message += "; expected one of: ";
+  bool first = true;
+  for (const auto& k : known) {
+    message += (first ? "" : ", ") + k;
+    first = false;
+  }
+  return message;
+}
 
 /// A mapping node that knows its path for messages and refuses keys nobody read.
 class Section {
@@ -107,12 +149,13 @@ class Section {
       item.finish();
     }
   }
-  /// Every key present was read.
+  /// Every key present was read; the first that was not is an error that lists the keys this
+  /// section read (its valid keys, once every read is done) and the nearest of them.
   void finish() const {
     if (!node_ || !node_.IsMap()) return;
     for (const auto& kv : node_) {
       const std::string k = kv.first.as<std::string>();
-      if (!read_.count(k)) fail(k, "is not a known key");
+      if (!read_.count(k)) fail(k, unknown_key_message(k, read_));
     }
   }
   /// Throws the error `what` about `key` (empty: the section itself) with its path and the

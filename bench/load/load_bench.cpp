@@ -344,9 +344,16 @@ int main(int argc, char** argv) {
   for (int p = 0; p < 2; ++p) {
     if (wall[p] <= 0.0) continue;
     const auto& t = totals[p];
-    std::printf("| %d | %d | %.2f | %.2f | %.2f | %.2f | %.1f%% | %.0f |%s\n", drones, clients,
-                percentile(t.state_latency_ms, 0.5), percentile(t.state_latency_ms, 0.99),
-                percentile(t.command_latency_ms, 0.5), percentile(t.command_latency_ms, 0.99),
+    // No command sample (the operator never saw its pull in time: a starved client thread)
+    // prints "-" with the count, never nan.
+    const auto ms = [](const std::vector<double>& v, double q) {
+      char text[32];
+      std::snprintf(text, sizeof text, "%.2f", percentile(v, q));
+      return v.empty() ? std::string("- (0 samples)") : std::string(text);
+    };
+    std::printf("| %d | %d | %s | %s | %s | %s | %.1f%% | %.0f |%s\n", drones, clients,
+                ms(t.state_latency_ms, 0.5).c_str(), ms(t.state_latency_ms, 0.99).c_str(),
+                ms(t.command_latency_ms, 0.5).c_str(), ms(t.command_latency_ms, 0.99).c_str(),
                 100.0 * std::max(0.0, server_cpu[p]) / wall[p], static_cast<double>(t.bytes) / clients / wall[p],
                 !toggling ? "" : p == 1 ? " recording on |" : " recording off |");
   }

@@ -34,7 +34,7 @@ target_link_libraries(flockxr_embedded PUBLIC flockxr::actors flockxr::recording
 find_package(Boost 1.81 REQUIRED)
 find_package(OpenSSL REQUIRED)
 add_library(flockxr_net net/ws_server.cpp net/frame_queue.cpp net/tls_context.cpp net/http_routes.cpp net/log.cpp
-  net/connection_limits.cpp net/web_security.cpp net/read_boundary.cpp)
+  net/connection_limits.cpp net/web_security.cpp net/read_boundary.cpp net/client_address.cpp)
 target_include_directories(flockxr_net PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(flockxr_net PUBLIC flockxr::actors flockxr::log Boost::headers OpenSSL::SSL OpenSSL::Crypto
   PRIVATE flockxr::options)

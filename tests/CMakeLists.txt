@@ -96,7 +96,7 @@ add_test(NAME "net: flockxr-server accepts again after its descriptors ran out"
                  $<TARGET_FILE:flockxr-client> ${PROJECT_SOURCE_DIR}/deploy/scenarios/paper.yaml)
 set_tests_properties("net: flockxr-server accepts again after its descriptors ran out" PROPERTIES TIMEOUT 60)
 
-add_executable(flockxr_net_core_tests net/frame_queue_test.cpp net/http_routes_test.cpp net/web_security_test.cpp
+add_executable(flockxr_net_core_tests net/frame_queue_test.cpp net/client_address_test.cpp net/http_routes_test.cpp net/web_security_test.cpp
   net/read_boundary_test.cpp)
 target_link_libraries(flockxr_net_core_tests PRIVATE flockxr_net flockxr_doctest_main flockxr::options)
 doctest_discover_tests(flockxr_net_core_tests TEST_PREFIX "net: ")

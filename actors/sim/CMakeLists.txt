@@ -3,7 +3,7 @@
 # simulator.
 flockxr_add_core(sim
   SOURCES core/world.cpp core/depth_sensor.cpp core/drone_dynamics.cpp core/scripted_operator.cpp
-    core/clearance_grid.cpp core/scene_family.cpp core/plan_following_operator.cpp)
+    core/clearance_grid.cpp core/route_field.cpp core/scene_family.cpp core/plan_following_operator.cpp)
 
 # Scenario files (YAML, yaml-cpp): world, team, goal, operator script and every parameter.
 find_package(yaml-cpp REQUIRED)

@@ -15,7 +15,14 @@
 
 namespace flockxr::experiment {
 
-const char* to_string(Condition c) { return c == Condition::kBaseline ? "baseline" : "shared"; }
+const char* to_string(Condition c) {
+  switch (c) {
+    case Condition::kBaseline: return "baseline";
+    case Condition::kShared: return "shared";
+    case Condition::kAutonomous: return "autonomous";
+  }
+  return "unknown";
+}
 
 namespace {
 
@@ -42,7 +49,7 @@ RunLog run_mission(const sim::Scenario& sc, Condition condition, unsigned seed, 
   log.planner_clearance_m = sc.planner.robot_radius_m;
 
   planner::PlannerConfig planner_config = sc.planner;
-  if (condition == Condition::kBaseline) planner_config.rho_usr = 0.0;
+  if (condition != Condition::kShared) planner_config.rho_usr = 0.0;
   // Offline, the search is bounded by its expansions alone: a run repeats under any load.
   planner_config.wall_clock_budget = false;
   const planner::Planner planner(planner_config);
@@ -141,9 +148,15 @@ RunLog run_mission(const sim::Scenario& sc, Condition condition, unsigned seed, 
     }
     log.time_to_goal_s = t;
 
-    const auto plan_point = round.reference().point_ahead(person.current_lead_m());
-    const Eigen::Vector3d marker = person.update(dt, p_bar, plan_point);
-    round.set_marker(team::Marker{marker, person.velocity()});
+    Eigen::Vector3d marker = p_bar;
+    if (condition == Condition::kAutonomous) {
+      // Nobody pulls: a marker on the barycentre, moving with the team, is F_usr = 0 exactly.
+      round.set_marker(team::Marker{p_bar, round.mean_velocity()});
+    } else {
+      const auto plan_point = round.reference().point_ahead(person.current_lead_m());
+      marker = person.update(dt, p_bar, plan_point);
+      round.set_marker(team::Marker{marker, person.velocity()});
+    }
     const auto report = control_and_fly(true);
 
     Sample s;

@@ -10,8 +10,13 @@
 
 namespace flockxr::experiment {
 
-/// The experiment's two conditions; the only difference is J_usr in the planner.
-enum class Condition { kBaseline, kShared };
+/// The experiment's two conditions, the only difference J_usr in the planner, and the study's
+/// third: the team alone, no operator at all.
+enum class Condition {
+  kBaseline,    ///< the operator pulls, J_usr off (rho_usr = 0)
+  kShared,      ///< the operator pulls, J_usr on (the scenario's rho_usr)
+  kAutonomous,  ///< no operator: F_usr = 0 throughout, the team follows the planner's plans to the goal
+};
 const char* to_string(Condition c);
 
 /// One logged instant of a run.
@@ -48,6 +53,7 @@ struct RunLog {
 /// What a study varies in a run besides the scenario.
 struct MissionOptions {
   /// The operator moving the marker; null: the scenario's scripted operator. Not owned.
+  /// Unused in Condition::kAutonomous, which has none.
   sim::MarkerOperator* person = nullptr;
   /// Only the first drone's depth camera fills the map (the paper's perception, A_0), not
   /// every drone's (the fused map).
@@ -61,7 +67,10 @@ struct MissionOptions {
 /// dynamics follow the commands. As in a session, the team first settles with nobody holding
 /// control (every drone below 0.05 m/s, 1-10 s), and the operator takes control a seeded
 /// moment later (RunLog::takeover_delay_s, within one replan period); the run's clock and
-/// samples start then, where a client's measurement through the server starts. The
+/// samples start then, where a client's measurement through the server starts. In
+/// Condition::kAutonomous nobody takes control: from that moment the team follows its plans
+/// with no pull (the round is given a marker on the barycentre moving with the team, so
+/// F_usr = 0 exactly and the loop does not hold), and the planner's rho_usr is 0. The
 /// planner's search is bounded by max_expansions only (PlannerConfig::wall_clock_budget off),
 /// so a run is deterministic for a scenario, condition and seed, under any load.
 RunLog run_mission(const sim::Scenario& scenario, Condition condition, unsigned seed, const MissionOptions& options = {});

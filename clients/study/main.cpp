@@ -35,38 +35,54 @@ std::string command_line(int argc, char** argv) {
   return s;
 }
 
-/// Fails (exit 3) when a condition reached the goal in fewer than `min_success` of its runs,
-/// any run collided, or a shared-control run came closer to an obstacle than the planner's
-/// clearance minus the team's spread (Metrics::min_clearance_margin_m below zero); prints why.
+/// Prints every condition's success per scene class with its 95 % Wilson interval, and the
+/// runs that failed or collided. Fails (exit 3) when shared control reached the goal in fewer
+/// than `min_success` of its runs on some class, any run of any condition collided, or a
+/// shared-control run came closer to an obstacle than the planner's clearance minus the team's
+/// spread (Metrics::min_clearance_margin_m below zero). The baseline's and the autonomous
+/// team's rates are reported, never required.
 int check(const std::vector<study::RunResult>& runs, double min_success) {
   int status = 0;
-  for (const auto c : {experiment::Condition::kBaseline, experiment::Condition::kShared}) {
+  for (const auto c : study::kConditions) {
     std::size_t n = 0, reached = 0, collided = 0, inside = 0;
     for (const auto& r : runs) {
       if (r.condition != c) continue;
       ++n;
       reached += r.metrics.reached_goal > 0.5;
       collided += r.collided;
-      if (r.metrics.reached_goal < 0.5)
-        std::printf("  %s scene %zu (%s) seed %u did not reach the goal in %.0f s (min obstacle %.2f m)\n",
-                    experiment::to_string(c), r.scene, sim::to_string(r.kind), r.seed, r.metrics.time_to_goal_s,
-                    r.metrics.min_obstacle_distance_m);
       if (r.collided)
         std::printf("  %s scene %zu (%s) seed %u collided: a drone %.3f m from an obstacle\n", experiment::to_string(c),
                     r.scene, sim::to_string(r.kind), r.seed, r.metrics.min_obstacle_distance_m);
       if (r.metrics.min_clearance_margin_m < 0.0) {
         ++inside;
-        std::printf("  %s scene %zu (%s) seed %u: a drone %.3f m inside the planner's clearance minus the team's spread\n",
-                    experiment::to_string(c), r.scene, sim::to_string(r.kind), r.seed, -r.metrics.min_clearance_margin_m);
+        if (c == experiment::Condition::kShared)
+          std::printf("  %s scene %zu (%s) seed %u: a drone %.3f m inside the planner's clearance minus the team's spread\n",
+                      experiment::to_string(c), r.scene, sim::to_string(r.kind), r.seed, -r.metrics.min_clearance_margin_m);
       }
+      if (c == experiment::Condition::kShared && r.metrics.reached_goal < 0.5)
+        std::printf("  %s scene %zu (%s) seed %u did not reach the goal in %.0f s (min obstacle %.2f m)\n",
+                    experiment::to_string(c), r.scene, sim::to_string(r.kind), r.seed, r.metrics.time_to_goal_s,
+                    r.metrics.min_obstacle_distance_m);
     }
-    const double rate = n ? static_cast<double>(reached) / static_cast<double>(n) : 0.0;
-    std::printf("%-8s reached the goal in %zu/%zu runs (%.0f %%), %zu with a collision, %zu inside the clearance margin\n",
-                experiment::to_string(c), reached, n, 100.0 * rate, collided, inside);
-    if (rate + 1e-9 < min_success || collided > 0 || (c == experiment::Condition::kShared && inside > 0)) status = 3;
+    if (n == 0) continue;
+    std::printf("%-10s reached the goal in %zu/%zu runs (%.0f %%), %zu with a collision, %zu inside the clearance margin\n",
+                experiment::to_string(c), reached, n, 100.0 * static_cast<double>(reached) / static_cast<double>(n), collided,
+                inside);
+    for (const auto k : sim::kSceneClasses) {
+      std::size_t kn = 0, kr = 0;
+      for (const auto& r : runs)
+        if (r.condition == c && r.kind == k) ++kn, kr += r.metrics.reached_goal > 0.5;
+      if (kn == 0) continue;
+      const auto w = study::wilson_interval(kr, kn);
+      std::printf("  %-12s %zu/%zu [%.0f, %.0f] %%\n", sim::to_string(k), kr, kn, 100.0 * w.lo, 100.0 * w.hi);
+      if (c == experiment::Condition::kShared && static_cast<double>(kr) + 1e-9 < min_success * static_cast<double>(kn))
+        status = 3;
+    }
+    if (collided > 0 || (c == experiment::Condition::kShared && inside > 0)) status = 3;
   }
   if (status)
-    std::printf("FAILED: below %.0f %% success, a collision, or shared control inside the clearance margin\n",
+    std::printf("FAILED: shared control below %.0f %% success on a class, a collision, or shared control inside the "
+                "clearance margin\n",
                 100.0 * min_success);
   return status;
 }
@@ -130,8 +146,8 @@ int paired_experiment_runs(const std::string& path) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Tests the paper's claim (baseline: J_usr off, shared control: J_usr on) on a seeded family of scenes, "
-               "and the paper's scene's sensitivity to its parameters."};
+  CLI::App app{"Tests the paper's claim (baseline: J_usr off, shared control: J_usr on, beside an autonomous team "
+               "with no operator) on a seeded family of scenes, and the paper's scene's sensitivity to its parameters."};
   std::string out_dir, scenario_path = FLOCKXR_DEFAULT_SCENARIO;
   int scenes = 0, seeds = 3, family_seed = 1, only_scene = -1;
   unsigned jobs = std::max(2u, std::thread::hardware_concurrency());
@@ -150,8 +166,9 @@ int main(int argc, char** argv) {
   app.add_flag("--trace", trace, "Also write DIR/traces/<group>_<scene>_<condition>_<seed>.csv with every sample");
   app.add_flag("--sensitivity", sensitivity, "Also fly the sensitivity table on the scenario's own scene");
   app.add_option("--min-success", min_success,
-                 "Exit 3 when a condition of the family reaches the goal in fewer than this share of runs, any run collides, "
-                 "or a shared-control run comes closer than the planner's clearance minus the team's spread")
+                 "Exit 3 when shared control reaches the goal in fewer than this share of its runs on some scene class, any run "
+                 "of any condition collides, or a shared-control run comes closer than the planner's clearance minus the "
+                 "team's spread (the baseline's and the autonomous team's rates are reported, not required)")
       ->check(CLI::Range(0.0, 1.0));
   app.add_option("--paired-runs", paired_runs,
                  "Instead: print the paired differences with intervals of flockxr-experiment's runs.csv");
@@ -211,6 +228,7 @@ int main(int argc, char** argv) {
     family_config.clearance_m = base.planner.robot_radius_m;
     family_config.flight_height_m = study::formation_centre(base).z();
     family_config.goal_tolerance_m = base.loop.goal_tolerance_m;
+    family_config.horizon_m = base.planner.horizon_m;
     const auto family = sim::draw_family(static_cast<std::size_t>(scenes), static_cast<unsigned>(family_seed), family_config);
     if (!family.error.empty()) {
       std::cerr << "flockxr-study: " << family.error << "\n";
@@ -220,14 +238,14 @@ int main(int argc, char** argv) {
       std::cerr << "flockxr-study: --scene " << only_scene << " is not in a family of " << scenes << " scenes\n";
       return 2;
     }
-    const auto person = sim::operator_config_from_script(base.operator_script);
+    const auto person = study::operator_model(base);
     std::vector<sim::Scene> flown;
     for (const auto& scene : family.scenes)
       if (only_scene < 0 || scene.index == static_cast<std::size_t>(only_scene)) flown.push_back(scene);
     std::vector<study::Job> list;
     for (const auto& scene : flown)
       for (int seed = 1; seed <= seeds; ++seed)
-        for (const auto c : {experiment::Condition::kBaseline, experiment::Condition::kShared})
+        for (const auto c : study::kConditions)
           list.push_back({"family", scene, study::scene_scenario(base, scene), person, c, static_cast<unsigned>(seed), false, ""});
     name_traces(list);
     const auto runs = study::fly_all(list, jobs, "family");
@@ -237,7 +255,7 @@ int main(int argc, char** argv) {
       return 1;
     }
     status = check(runs, min_success);
-    std::printf("wrote %s/table.md, table.csv, runs.csv, scenes.svg, paired_*.svg\n", out_dir.c_str());
+    std::printf("wrote %s/table.md, table.csv, runs.csv, success.svg, scenes.svg, paired_*.svg\n", out_dir.c_str());
   }
   if (sensitivity) {
     const auto variants = study::paper_variants();

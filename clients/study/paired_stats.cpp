@@ -1,6 +1,7 @@
 #include "paired_stats.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <random>
 
@@ -50,6 +51,21 @@ Interval bootstrap_mean(const std::vector<double>& values, const std::vector<std
   out.lo = at(0.025);
   out.hi = at(0.975);
   return out;
+}
+
+Proportion wilson_interval(std::size_t k, std::size_t n) {
+  Proportion p;
+  p.k = k;
+  p.n = n;
+  if (n == 0) return p;
+  constexpr double z = 1.959963984540054;
+  const double nn = static_cast<double>(n), rate = static_cast<double>(k) / nn, z2 = z * z;
+  const double centre = (rate + z2 / (2.0 * nn)) / (1.0 + z2 / nn);
+  const double half = z / (1.0 + z2 / nn) * std::sqrt(rate * (1.0 - rate) / nn + z2 / (4.0 * nn * nn));
+  p.rate = rate;
+  p.lo = std::max(0.0, centre - half);
+  p.hi = std::min(1.0, centre + half);
+  return p;
 }
 
 }  // namespace flockxr::study

@@ -21,4 +21,12 @@ struct Interval {
 Interval bootstrap_mean(const std::vector<double>& values, const std::vector<std::size_t>& cluster,
                         unsigned seed, std::size_t resamples = 2000);
 
+/// A success rate k / n with its 95 % Wilson score interval (z = 1.96), which stays inside
+/// [0, 1] and is not empty at 0 / n or n / n. n = 0 gives rate 0 and the interval [0, 1].
+struct Proportion {
+  std::size_t k = 0, n = 0;
+  double rate = 0.0, lo = 0.0, hi = 1.0;
+};
+Proportion wilson_interval(std::size_t k, std::size_t n);
+
 }  // namespace flockxr::study

@@ -82,7 +82,7 @@ std::vector<Job> sensitivity_jobs(const sim::Scenario& scenario, const std::vect
     Job base;
     base.group = variants[i].name;
     base.scenario = scenario;
-    base.person = sim::operator_config_from_script(scenario.operator_script);
+    base.person = operator_model(scenario);
     variants[i].apply(base.scenario, base.person, base.map_from_first_drone_only);
     base.scene = scene_of(base.scenario);
     base.scene.index = i;

@@ -49,7 +49,11 @@ std::vector<Pair> pair_runs(const std::vector<RunResult>& runs) {
   std::map<std::tuple<std::string, std::size_t, unsigned>, Pair> by_key;
   for (const RunResult& r : runs) {
     auto& p = by_key[{r.group, r.scene, r.seed}];
-    (r.condition == Condition::kBaseline ? p.baseline : p.shared) = &r;
+    switch (r.condition) {
+      case Condition::kBaseline: p.baseline = &r; break;
+      case Condition::kShared: p.shared = &r; break;
+      case Condition::kAutonomous: p.autonomous = &r; break;
+    }
   }
   std::vector<Pair> pairs;
   for (auto& [key, p] : by_key) {
@@ -80,7 +84,7 @@ std::string runs_csv_header() {
   std::string h = "group,scene,class,condition,seed";
   for (const char* name : kMetricNames) h += std::string(",") + name;
   return h + ",collided,suggested_at_s,plans,failed_plans,bar_lateral_m,peak_user_force_n,strained_s,route_gap_m,"
-             "min_clearance_margin_m,takeover_delay_s";
+             "min_clearance_margin_m,takeover_delay_s,leads,first_led_at_s,led_s";
 }
 
 std::string runs_csv_line(const RunResult& r, double route_gap) {
@@ -90,7 +94,8 @@ std::string runs_csv_line(const RunResult& r, double route_gap) {
   for (double v : experiment::values(r.metrics)) line << "," << fmt(v, 4);
   line << "," << (r.collided ? 1 : 0) << "," << fmt(r.suggested_at_s, 2) << "," << r.plans << "," << r.failed_plans << ","
        << fmt(r.metrics.bar_lateral_m, 3) << "," << fmt(r.peak_user_force_n, 2) << "," << fmt(r.strained_s, 2) << ","
-       << fmt(route_gap, 3) << "," << fmt(r.metrics.min_clearance_margin_m, 3) << "," << fmt(r.metrics.takeover_delay_s, 3);
+       << fmt(route_gap, 3) << "," << fmt(r.metrics.min_clearance_margin_m, 3) << "," << fmt(r.metrics.takeover_delay_s, 3)
+       << "," << r.leads << "," << fmt(r.first_led_at_s, 2) << "," << fmt(r.led_s, 2);
   return line.str();
 }
 
@@ -99,7 +104,14 @@ namespace {
 constexpr const char* kLabels[7] = {"distance traveled [m]", "time to goal [s]", "mean velocity [m/s]",
                                     "min. distance to obstacles [m]", "min. distance inter-agent [m]",
                                     "mean user force [N]", "reached the goal"};
-const char* kClassColour[4] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd"};
+const char* kClassColour[8] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd",
+                               "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22"};
+/// One colour per condition in every plot: baseline, shared, autonomous.
+const char* kConditionColour[3] = {"#1f77b4", "#d62728", "#17becf"};
+
+std::size_t condition_index(Condition c) {
+  return static_cast<std::size_t>(std::find(kConditions.begin(), kConditions.end(), c) - kConditions.begin());
+}
 
 std::size_t class_index(sim::SceneClass c) {
   return static_cast<std::size_t>(std::find(sim::kSceneClasses.begin(), sim::kSceneClasses.end(), c) -
@@ -175,27 +187,55 @@ std::string write_paired_plots(const std::string& dir, const std::vector<Pair>& 
       panel.dot(Eigen::Vector2d(experiment::values(p.baseline->metrics)[m], experiment::values(p.shared->metrics)[m]),
                 kClassColour[class_index(p.shared->kind)]);
     }
-    for (std::size_t c = 0; c < 4; ++c) panel.legend(sim::to_string(sim::kSceneClasses[c]), kClassColour[c]);
+    for (std::size_t c = 0; c < sim::kSceneClassCount; ++c) panel.legend(sim::to_string(sim::kSceneClasses[c]), kClassColour[c]);
     const std::string path = dir + "/paired_" + kMetricNames[m] + ".svg";
     if (!fig.write(path)) return "cannot write " + path;
   }
   return "";
 }
 
+/// success.svg: per scene class the share of runs that reached the goal in each condition, a
+/// bar with its 95 % Wilson interval.
+std::string write_success_plot(const std::string& dir, const std::vector<RunResult>& runs) {
+  const double classes = static_cast<double>(sim::kSceneClassCount);
+  plot::Figure fig(900, 420, "Reached the goal per scene class: baseline (blue), shared (red), autonomous (teal)");
+  auto& panel = fig.add(plot::Panel(70, 50, 780, 300, "bars: share of runs; whiskers: 95 % Wilson interval",
+                                    Eigen::Vector2d(0.0, classes), Eigen::Vector2d(0.0, 1.05), "scene class (in order)",
+                                    "reached the goal"));
+  for (std::size_t k = 0; k < sim::kSceneClassCount; ++k) {
+    for (std::size_t c = 0; c < kConditions.size(); ++c) {
+      std::size_t n = 0, reached = 0;
+      for (const RunResult& r : runs)
+        if (r.kind == sim::kSceneClasses[k] && r.condition == kConditions[c]) ++n, reached += r.metrics.reached_goal > 0.5;
+      if (n == 0) continue;
+      const auto w = wilson_interval(reached, n);
+      const double x0 = static_cast<double>(k) + 0.12 + 0.26 * static_cast<double>(c), x1 = x0 + 0.22, mid = 0.5 * (x0 + x1);
+      if (w.rate > 0.0) panel.rect(Eigen::Vector2d(x0, 0.0), Eigen::Vector2d(x1, w.rate), kConditionColour[c]);
+      panel.polyline({Eigen::Vector2d(mid, w.lo), Eigen::Vector2d(mid, w.hi)}, "#000000", 1.0);
+    }
+  }
+  for (std::size_t k = 0; k < sim::kSceneClassCount; ++k)
+    panel.legend(std::to_string(k) + ": " + sim::to_string(sim::kSceneClasses[k]), kClassColour[k]);
+  const std::string path = dir + "/success.svg";
+  return fig.write(path) ? "" : "cannot write " + path;
+}
+
 std::string write_scene_plot(const std::string& dir, const std::vector<sim::Scene>& scenes, const std::vector<Pair>& pairs) {
   const std::size_t cols = 5, rows = (scenes.size() + cols - 1) / cols;
   const double w = 260, h = 230;
   plot::Figure fig(cols * (w + 60) + 40, rows * (h + 70) + 60,
-                   "Scenes and barycentre paths, first seed: baseline (blue), shared (red); the operator's safer route and suggestion (orange)");
+                   "Scenes and barycentre paths, first seed: baseline (blue), shared (red), autonomous (teal); the operator's safer route and suggestion (orange)");
   for (std::size_t i = 0; i < scenes.size(); ++i) {
     const sim::Scene& s = scenes[i];
     const Pair* pair = nullptr;
     for (const Pair& p : pairs)
       if (p.shared->scene == s.index && (!pair || p.shared->seed < pair->shared->seed)) pair = &p;
     std::string title = std::to_string(s.index) + " " + sim::to_string(s.kind);
-    if (pair)
+    if (pair) {
       title += std::string(": ") + (pair->baseline->metrics.reached_goal > 0.5 ? "B ok" : "B FAIL") +
                (pair->shared->metrics.reached_goal > 0.5 ? ", S ok" : ", S FAIL");
+      if (pair->autonomous) title += pair->autonomous->metrics.reached_goal > 0.5 ? ", A ok" : ", A FAIL";
+    }
     // A square view round start and goal.
     const Eigen::Vector2d centre = 0.5 * (s.start + s.goal).head<2>();
     const double half = 0.5 * (s.goal - s.start).head<2>().norm() + 1.5;
@@ -213,8 +253,9 @@ std::string write_scene_plot(const std::string& dir, const std::vector<sim::Scen
         panel.circle(c.center_xy, c.radius_m, "#999999");
     if (pair) {
       panel.polyline(pair->shared->safer_route, "#ff7f0e", 1.0);
-      panel.polyline(pair->baseline->path, "#1f77b4", 1.5);
-      panel.polyline(pair->shared->path, "#d62728", 1.5);
+      if (pair->autonomous) panel.polyline(pair->autonomous->path, kConditionColour[2], 1.5);
+      panel.polyline(pair->baseline->path, kConditionColour[0], 1.5);
+      panel.polyline(pair->shared->path, kConditionColour[1], 1.5);
       if (pair->shared->suggestion) panel.dot(*pair->shared->suggestion, "#ff7f0e");
     }
     panel.dot(s.start.head<2>(), "#000000");
@@ -229,14 +270,15 @@ std::string write_scene_plot(const std::string& dir, const std::vector<sim::Scen
 std::string write_family_report(const std::string& dir, const std::vector<sim::Scene>& scenes,
                                 const std::vector<RunResult>& runs, const std::string& command, unsigned bootstrap_seed) {
   const auto pairs = pair_runs(runs);
-  std::vector<const RunResult*> by_condition[2];
-  for (const RunResult& r : runs) by_condition[r.condition == Condition::kShared].push_back(&r);
+  std::vector<const RunResult*> by_condition[kConditions.size()];
+  for (const RunResult& r : runs) by_condition[condition_index(r.condition)].push_back(&r);
 
   {
     std::ofstream csv(dir + "/runs.csv");
     csv << runs_csv_header() << "\n";
     for (const Pair& p : pairs)
-      for (const RunResult* r : {p.baseline, p.shared}) csv << runs_csv_line(*r, p.route_gap_m) << "\n";
+      for (const RunResult* r : {p.baseline, p.shared, p.autonomous})
+        if (r) csv << runs_csv_line(*r, p.route_gap_m) << "\n";
     if (!csv) return "cannot write " + dir + "/runs.csv";
   }
 
@@ -283,41 +325,63 @@ std::string write_family_report(const std::string& dir, const std::vector<sim::S
   }
 
   std::ostringstream md;
-  const auto base = summarize(by_condition[0]), shared = summarize(by_condition[1]);
+  ConditionSummary sums[kConditions.size()];
+  for (std::size_t c = 0; c < kConditions.size(); ++c) sums[c] = summarize(by_condition[c]);
   md << "# Scene family study\n\n`" << command << "`\n\n" << scenes.size() << " scenes, " << pairs.size()
-     << " pairs of runs (baseline: J_usr off; shared: J_usr on; the same scene, operator model and seed).\n"
+     << " pairs of runs (baseline: J_usr off; shared: J_usr on; the same scene, operator model and seed), and the "
+        "autonomous team (no operator, F_usr = 0) on the same scenes and seeds.\n"
      << "Collision: a drone centre closer than " << fmt(kCollisionDistanceM, 2)
      << " m to the true surface. Near collision: two drone centres closer than the scenario's floor, "
-        "2 team.drone_radius_m + team.separation_margin_m.\n\n"
-     << "## Per condition\n\n| | baseline | shared |\n|---|---|---|\n"
-     << "| reached the goal | " << base.reached << "/" << base.runs << " | " << shared.reached << "/" << shared.runs << " |\n"
-     << "| runs with a collision | " << base.collided << " | " << shared.collided << " |\n"
-     << "| runs with a drone-to-drone near collision (< " << fmt(runs.empty() ? 0.0 : runs.front().separation_floor_m)
-     << " m) | " << base.near_collided << " | " << shared.near_collided << " |\n"
-     << "| closest two drones in any run, centre to centre | " << closest_pair_cell(base) << " | "
-     << closest_pair_cell(shared) << " |\n"
-     << "| smallest distance to obstacles in any run [m] | " << fmt(base.worst_clearance_m) << " | "
-     << fmt(shared.worst_clearance_m) << " |\n"
-     << "| smallest margin over the planner's clearance minus the team's spread in any run [m] | "
-     << fmt(base.worst_margin_m) << " | " << fmt(shared.worst_margin_m) << " |\n";
-  for (std::size_t m = 0; m < 6; ++m) {
-    const auto b = mean_sd(by_condition[0], m), s = mean_sd(by_condition[1], m);
-    md << "| " << kLabels[m] << (m <= 2 ? " (runs that reached)" : "") << " | " << fmt(b.first) << " ± " << fmt(b.second)
-       << " | " << fmt(s.first) << " ± " << fmt(s.second) << " |\n";
-  }
-  md << "\n### Per scene class\n\n| class | baseline reached | shared reached | baseline collisions | shared collisions | "
-        "baseline closest [m] | shared closest [m] |\n|---|---|---|---|---|---|---|\n";
-  for (const auto c : sim::kSceneClasses) {
-    std::vector<const RunResult*> b, s;
-    for (const RunResult* r : by_condition[0])
-      if (r->kind == c) b.push_back(r);
-    for (const RunResult* r : by_condition[1])
-      if (r->kind == c) s.push_back(r);
-    const auto sb = summarize(b), ss = summarize(s);
-    md << "| " << sim::to_string(c) << " | " << sb.reached << "/" << sb.runs << " | " << ss.reached << "/" << ss.runs << " | "
-       << sb.collided << " | " << ss.collided << " | " << fmt(sb.worst_clearance_m) << " | " << fmt(ss.worst_clearance_m)
-       << " |\n";
-  }
+        "2 team.drone_radius_m + team.separation_margin_m. Success intervals: 95 % Wilson score.\n\n"
+     << "## Per condition\n\n| | baseline | shared | autonomous |\n|---|---|---|---|\n";
+  auto row = [&](const std::string& name, auto cell) {
+    md << "| " << name << " |";
+    for (std::size_t c = 0; c < kConditions.size(); ++c) md << " " << (sums[c].runs ? cell(c) : std::string("-")) << " |";
+    md << "\n";
+  };
+  auto rate = [](std::size_t k, std::size_t n) {
+    const auto w = wilson_interval(k, n);
+    return std::to_string(k) + "/" + std::to_string(n) + " [" + fmt(100.0 * w.lo, 0) + ", " + fmt(100.0 * w.hi, 0) + "] %";
+  };
+  row("reached the goal", [&](std::size_t c) { return rate(sums[c].reached, sums[c].runs); });
+  row("runs with a collision", [&](std::size_t c) { return std::to_string(sums[c].collided); });
+  row("runs with a drone-to-drone near collision (< " + fmt(runs.empty() ? 0.0 : runs.front().separation_floor_m) + " m)",
+      [&](std::size_t c) { return std::to_string(sums[c].near_collided); });
+  row("closest two drones in any run, centre to centre", [&](std::size_t c) { return closest_pair_cell(sums[c]); });
+  row("smallest distance to obstacles in any run [m]", [&](std::size_t c) { return fmt(sums[c].worst_clearance_m); });
+  row("smallest margin over the planner's clearance minus the team's spread in any run [m]",
+      [&](std::size_t c) { return fmt(sums[c].worst_margin_m); });
+  for (std::size_t m = 0; m < 6; ++m)
+    row(std::string(kLabels[m]) + (m <= 2 ? " (runs that reached)" : ""), [&](std::size_t c) {
+      const auto v = mean_sd(by_condition[c], m);
+      return fmt(v.first) + " ± " + fmt(v.second);
+    });
+  row("the operator led, share of runs", [&](std::size_t c) {
+    std::size_t led = 0;
+    for (const RunResult* r : by_condition[c]) led += r->leads > 0;
+    return kConditions[c] == Condition::kAutonomous ? std::string("-") : std::to_string(led) + "/" + std::to_string(sums[c].runs);
+  });
+
+  md << "\n### Per scene class and condition\n\nTime, distance to obstacles and between drones, pull: mean over the "
+        "class's runs (time over those that reached the goal). `led`: mean time the operator spent leading along the "
+        "true route.\n\n| class | condition | reached [95 % Wilson] | time to goal [s] | mean user force [N] | "
+        "min. obstacle [m] | min. inter-agent [m] | closest [m] | collisions | led [s] |\n"
+        "|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto k : sim::kSceneClasses)
+    for (std::size_t c = 0; c < kConditions.size(); ++c) {
+      std::vector<const RunResult*> in;
+      for (const RunResult* r : by_condition[c])
+        if (r->kind == k) in.push_back(r);
+      if (in.empty()) continue;
+      const auto sk = summarize(in);
+      double led = 0.0;
+      for (const RunResult* r : in) led += r->led_s / static_cast<double>(in.size());
+      const auto time = mean_sd(in, 1);
+      md << "| " << sim::to_string(k) << " | " << experiment::to_string(kConditions[c]) << " | " << rate(sk.reached, sk.runs)
+         << " | " << (sk.reached ? fmt(time.first, 1) : std::string("-")) << " | " << fmt(mean_sd(in, 5).first) << " | "
+         << fmt(mean_sd(in, 3).first) << " | " << fmt(mean_sd(in, 4).first) << " | " << fmt(sk.worst_clearance_m) << " | "
+         << sk.collided << " | " << (kConditions[c] == Condition::kAutonomous ? std::string("-") : fmt(led, 1)) << " |\n";
+    }
   md << "\n## Paired differences, shared minus baseline: mean [95 % bootstrap interval]\n\n"
      << "Scenes resampled with replacement (2000 resamples, seed " << bootstrap_seed
      << "); distance, time and velocity over the pairs where both reached the goal, the rest over every pair. "
@@ -334,8 +398,8 @@ std::string write_family_report(const std::string& dir, const std::vector<sim::S
     for (std::size_t s = 0; s < scopes.size(); ++s) md << " " << fmt(diff[s][m]) << " |";
     md << "\n";
   }
-  md << "\n## Per scene (first seed)\n\n| scene | class | drawn | baseline | shared | route gap [m] | suggested at [s] |\n"
-        "|---|---|---|---|---|---|---|\n";
+  md << "\n## Per scene (first seed)\n\n| scene | class | drawn | baseline | shared | autonomous | route gap [m] | "
+        "suggested at [s] | shared: led from [s] |\n|---|---|---|---|---|---|---|---|---|\n";
   auto run_cell = [](const RunResult& r) {
     return std::string(r.metrics.reached_goal > 0.5 ? "goal in " + fmt(r.metrics.time_to_goal_s, 1) + " s"
                                                      : "TIMEOUT") +
@@ -349,16 +413,22 @@ std::string write_family_report(const std::string& dir, const std::vector<sim::S
       if (p.shared->scene == sc.index && (!pair || p.shared->seed < pair->shared->seed)) pair = &p;
     if (!pair) continue;
     md << "| " << sc.index << " | " << sim::to_string(sc.kind) << " | " << sc.description << " | "
-       << run_cell(*pair->baseline) << " | " << run_cell(*pair->shared) << " | " << fmt(pair->route_gap_m) << " | "
-       << (pair->shared->suggested_at_s >= 0 ? fmt(pair->shared->suggested_at_s, 1) : "never") << " |\n";
+       << run_cell(*pair->baseline) << " | " << run_cell(*pair->shared) << " | "
+       << (pair->autonomous ? run_cell(*pair->autonomous) : std::string("-")) << " | " << fmt(pair->route_gap_m) << " | "
+       << (pair->shared->suggested_at_s >= 0 ? fmt(pair->shared->suggested_at_s, 1) : "never") << " | "
+       << (pair->shared->first_led_at_s >= 0 ? fmt(pair->shared->first_led_at_s, 1) + " (" + fmt(pair->shared->led_s, 1) + " s)"
+                                             : std::string("never"))
+       << " |\n";
   }
-  md << "\nPlots: `paired_<metric>.svg` (shared against baseline per pair), `scenes.svg` (paths).\n";
+  md << "\nPlots: `success.svg` (rates per class and condition), `paired_<metric>.svg` (shared against baseline per "
+        "pair), `scenes.svg` (paths).\n";
   {
     std::ofstream out(dir + "/table.md");
     out << md.str();
     if (!out) return "cannot write " + dir + "/table.md";
   }
   if (auto e = write_paired_plots(dir, pairs); !e.empty()) return e;
+  if (auto e = write_success_plot(dir, runs); !e.empty()) return e;
   return write_scene_plot(dir, scenes, pairs);
 }
 

@@ -17,14 +17,17 @@ double route_gap_m(const std::vector<Eigen::Vector2d>& a, const std::vector<Eige
 /// Routes farther apart than this took different ways round the obstacles [m].
 inline constexpr double kDifferentRouteM = 0.8;
 
-/// A baseline run and the shared run of the same group, scene and seed.
+/// A baseline run and the shared run of the same group, scene and seed, and the autonomous
+/// run of that scene and seed when there is one.
 struct Pair {
   const RunResult* baseline = nullptr;
   const RunResult* shared = nullptr;
+  const RunResult* autonomous = nullptr;
   double route_gap_m = 0.0;
 };
 
-/// Pairs the runs by (group, scene, seed); a run without its partner is left out.
+/// Pairs the runs by (group, scene, seed); a baseline or shared run without its partner is
+/// left out (an autonomous run joins its pair when there is one).
 std::vector<Pair> pair_runs(const std::vector<RunResult>& runs);
 
 /// Which pairs a paired difference of metric `metric` (an index of experiment::kMetricNames)
@@ -37,9 +40,11 @@ bool counts_for(std::size_t metric, const Pair& pair);
 Interval paired_difference(const std::vector<Pair>& pairs, std::size_t metric, unsigned bootstrap_seed);
 
 /// Writes the family study's report into `dir`: runs.csv (every run), table.csv and
-/// table.md (per condition; paired differences with 95 % bootstrap intervals overall, per
-/// scene class and by route; per scene), paired_<metric>.svg (shared against baseline, a dot
-/// per scene and seed) and scenes.svg (every scene with both conditions' paths, first seed).
+/// table.md (per condition; per scene class and condition the success rate with its 95 %
+/// Wilson interval, time, pull and Table II; paired differences shared - baseline with 95 %
+/// bootstrap intervals overall, per scene class and by route; per scene), success.svg (the
+/// rates per class and condition), paired_<metric>.svg (shared against baseline, a dot per
+/// scene and seed) and scenes.svg (every scene with each condition's path, first seed).
 /// `command` is printed in table.md. Returns an empty string or why a file could not be written.
 std::string write_family_report(const std::string& dir, const std::vector<sim::Scene>& scenes,
                                 const std::vector<RunResult>& runs, const std::string& command,

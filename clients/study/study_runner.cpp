@@ -44,6 +44,9 @@ RunResult fly(const Job& job) {
         }
   }
   r.suggested_at_s = person.suggested_at_s();
+  r.leads = person.leads();
+  r.first_led_at_s = person.first_led_at_s();
+  r.led_s = person.led_s();
   if (person.safer_route()) r.safer_route = person.safer_route()->points;
   if (person.suggestion()) r.suggestion = person.suggestion()->head<2>();
   r.plans = log.plans;

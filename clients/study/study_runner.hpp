@@ -8,12 +8,18 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace flockxr::study {
+
+/// The conditions a family is flown in: the paper's two (the operator model in both) and the
+/// team alone.
+inline constexpr std::array<experiment::Condition, 3> kConditions = {
+    experiment::Condition::kBaseline, experiment::Condition::kShared, experiment::Condition::kAutonomous};
 
 /// A drone centre closer than this to the true surface is a collision [m].
 inline constexpr double kCollisionDistanceM = 0.15;
@@ -47,6 +53,9 @@ struct RunResult {
   std::size_t closest_pair_a = 0, closest_pair_b = 0;
   double closest_pair_t_s = 0.0;
   double suggested_at_s = -1.0;  ///< when the operator suggested the safer route; < 0: never
+  int leads = 0;                 ///< how often the operator began to lead along the true route
+  double first_led_at_s = -1.0;  ///< when it first did [s]; < 0: never
+  double led_s = 0.0;            ///< how long it led in all [s]
   std::size_t plans = 0, failed_plans = 0;
   std::vector<Eigen::Vector2d> path;  ///< the barycentre every 0.5 s [m]
   std::vector<Eigen::Vector2d> safer_route;  ///< the operator's safer route (corners) [m]
@@ -57,7 +66,8 @@ struct RunResult {
   std::string error;  ///< why the trace could not be written, or empty
 };
 
-/// Flies one job (a PlanFollowingOperator on the job's scene, run_mission, the metrics).
+/// Flies one job (a PlanFollowingOperator on the job's scene, run_mission, the metrics); in
+/// Condition::kAutonomous the operator is built but never asked.
 RunResult fly(const Job& job);
 
 /// Flies every job on `workers` threads (>= 1), printing a progress line on stderr prefixed

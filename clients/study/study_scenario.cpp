@@ -13,6 +13,12 @@ Eigen::Vector3d formation_centre(const sim::Scenario& scenario) {
   return c;
 }
 
+sim::PlanFollowingOperatorConfig operator_model(const sim::Scenario& scenario) {
+  auto c = sim::operator_config_from_script(scenario.operator_script);
+  c.route_clearance_m = scenario.planner.robot_radius_m;
+  return c;
+}
+
 sim::Scenario scene_scenario(const sim::Scenario& base, const sim::Scene& scene) {
   sim::Scenario s = base;
   s.name = base.name + "/scene" + std::to_string(scene.index);

@@ -11,6 +11,11 @@ namespace flockxr::study {
 /// is moved onto the scene's start and turned to face its goal.
 sim::Scenario scene_scenario(const sim::Scenario& base, const sim::Scene& scene);
 
+/// The operator model's parameters from a scenario, the same in every condition: its
+/// operator script (sim::operator_config_from_script: lead, leash, speeds, the suggestion,
+/// when it leads) and the planner's clearance (planner.robot_radius_m) for its true routes.
+sim::PlanFollowingOperatorConfig operator_model(const sim::Scenario& scenario);
+
 /// The centre of a scenario's drones at take-off [m].
 Eigen::Vector3d formation_centre(const sim::Scenario& scenario);
 

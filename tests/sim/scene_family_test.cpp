@@ -100,7 +100,7 @@ TEST_CASE("every scene of a family is of its class, within its ranges, clear at 
   for (const Scene& s : family.scenes) {
     CAPTURE(s.index);
     CAPTURE(s.description);
-    CHECK(s.kind == kSceneClasses[s.index % 4]);
+    CHECK(s.kind == kSceneClasses[s.index % kSceneClassCount]);
     CHECK(s.world.distance_to_obstacles(s.start) >= c.team_radius_m + c.clearance_m);
     CHECK(s.world.distance_to_obstacles(s.goal) >= c.goal_tolerance_m + c.clearance_m);
     CHECK((s.goal - s.start).norm() > 5.0);
@@ -136,6 +136,49 @@ TEST_CASE("every scene of a family is of its class, within its ranges, clear at 
         CHECK(boxes.size() + s.world.cylinders().size() >= 6);
         CHECK(boxes.size() + s.world.cylinders().size() <= 12);
         break;
+      case SceneClass::kPocket: {
+        REQUIRE(boxes.size() == 3);
+        // The back wall crosses the straight line, open toward the start: the side walls reach
+        // back from it toward the start.
+        const double x = boxes[0].min.x(), t = (x - s.start.x()) / (s.goal.x() - s.start.x());
+        const double line_y = s.start.y() + t * (s.goal.y() - s.start.y());
+        CHECK(boxes[0].min.y() < line_y);
+        CHECK(boxes[0].max.y() > line_y);
+        CHECK(boxes[1].min.x() < boxes[0].min.x() - 1.0);
+        CHECK(boxes[2].min.x() < boxes[0].min.x() - 1.0);
+        CHECK(boxes[0].max.x() < s.goal.x());
+        break;
+      }
+      case SceneClass::kWideWall: {
+        REQUIRE(boxes.size() == 1);
+        const double width = boxes[0].max.y() - boxes[0].min.y();
+        CHECK(width > 2.0 * c.horizon_m);
+        CHECK((boxes[0].min.y() < s.area_min.y()) != (boxes[0].max.y() > s.area_max.y()));  // open at one end only
+        break;
+      }
+      case SceneClass::kDeadEnd: {
+        REQUIRE(boxes.size() == 4);
+        CHECK(boxes[0].min.y() < s.area_min.y());
+        CHECK(boxes[2].max.y() > s.area_max.y());
+        // The cap closes one of the two corridors at the barrier's far face.
+        CHECK(boxes[3].max.x() == doctest::Approx(boxes[0].max.x()));
+        break;
+      }
+      case SceneClass::kSBend: {
+        REQUIRE(boxes.size() == 2);
+        CHECK(boxes[1].min.x() > boxes[0].max.x() + 1.0);
+        // Open on opposite sides: one wall reaches below the area, the other above it.
+        CHECK((boxes[0].min.y() < s.area_min.y()) == (boxes[1].max.y() > s.area_max.y()));
+        CHECK((boxes[0].min.y() < s.area_min.y()) != (boxes[0].max.y() > s.area_max.y()));
+        break;
+      }
+    }
+    // The classes that defeat a local planner block the straight line with the planner's clearance.
+    if (s.kind == SceneClass::kPocket || s.kind == SceneClass::kWideWall || s.kind == SceneClass::kDeadEnd ||
+        s.kind == SceneClass::kSBend) {
+      double closest = 1e9;
+      for (int k = 0; k <= 200; ++k) closest = std::min(closest, s.world.distance_to_obstacles(s.start + (s.goal - s.start) * (k / 200.0)));
+      CHECK(closest < c.clearance_m);
     }
     // Solvable, checked again on a finer grid and against the true distances.
     const ClearanceGrid fine(s.world, s.area_min, s.area_max, 0.04, c.flight_height_m);

@@ -60,3 +60,19 @@ TEST_CASE("runs pair by group, scene and seed, and the route gap tells apart the
   CHECK(paired_difference(censored, 1, 1).n == 1);
   CHECK(paired_difference(censored, 3, 1).n == 2);
 }
+
+TEST_CASE("the Wilson interval of a success rate: known values, inside 0 to 1, not empty at the ends") {
+  // 8 of 10: the textbook 95 % Wilson interval is [0.490, 0.943].
+  const auto p = wilson_interval(8, 10);
+  CHECK(p.rate == doctest::Approx(0.8));
+  CHECK(p.lo == doctest::Approx(0.4902).epsilon(1e-3));
+  CHECK(p.hi == doctest::Approx(0.9433).epsilon(1e-3));
+  const auto all = wilson_interval(20, 20), none = wilson_interval(0, 20);
+  CHECK(all.hi == doctest::Approx(1.0));
+  CHECK(all.lo == doctest::Approx(0.8389).epsilon(1e-3));
+  CHECK(none.lo == doctest::Approx(0.0));
+  CHECK(none.hi == doctest::Approx(0.1611).epsilon(1e-3));
+  const auto empty = wilson_interval(0, 0);
+  CHECK(empty.lo == 0.0);
+  CHECK(empty.hi == 1.0);
+}

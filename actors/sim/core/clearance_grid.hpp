@@ -45,16 +45,20 @@ class ClearanceGrid {
   std::optional<ClearanceRoute> safest_route(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
                                              double enough_m) const;
 
+  /// True when every cell the segment a-b [m] crosses has at least `min_clearance_m` [m].
+  bool segment_clear(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double min_clearance_m) const;
+
   double cell_m() const { return cell_; }
   int width() const { return nx_; }
   int height() const { return ny_; }
+  /// The cells as indices iy * width() + ix: the cell holding `p` [m] (none outside the
+  /// rectangle), a cell's centre [m] and its clearance [m].
+  std::optional<int> cell_of(const Eigen::Vector2d& p) const;
+  Eigen::Vector2d centre(int cell) const;
+  double clearance_of(int cell) const { return clearance_[static_cast<std::size_t>(cell)]; }
 
  private:
   int index(int ix, int iy) const { return iy * nx_ + ix; }
-  std::optional<int> cell_of(const Eigen::Vector2d& p) const;
-  Eigen::Vector2d centre(int cell) const;
-  /// True when every cell the segment a-b crosses has at least `min_clearance_m`.
-  bool segment_clear(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double min_clearance_m) const;
 
   Eigen::Vector2d min_;
   double cell_;

@@ -16,6 +16,10 @@ const char* to_string(SceneClass c) {
     case SceneClass::kColumnRow: return "column_row";
     case SceneClass::kDoorway: return "doorway";
     case SceneClass::kClutter: return "clutter";
+    case SceneClass::kPocket: return "pocket";
+    case SceneClass::kWideWall: return "wide_wall";
+    case SceneClass::kDeadEnd: return "dead_end";
+    case SceneClass::kSBend: return "s_bend";
   }
   return "unknown";
 }
@@ -137,6 +141,79 @@ Layout clutter(Draw& d, const Line& line, const SceneFamilyConfig& c) {
   return l;
 }
 
+/// A U open toward the start: a back wall across the way, on or near the straight line, and
+/// two side walls reaching back toward the start. The goal lies behind the back wall.
+Layout pocket(Draw& d, const Line& line, const SceneFamilyConfig& c) {
+  const double x_back = line.start.x() + d.uniform(3.0, 4.0), t = d.uniform(0.2, 0.35);
+  const double width = d.uniform(2.8, 3.8), depth = d.uniform(1.4, 2.4), offset = d.uniform(-0.6, 0.6);
+  const double centre = line.y_at(x_back) + offset, lo = centre - 0.5 * width, hi = centre + 0.5 * width;
+  Layout l;
+  l.boxes.push_back(column(x_back, x_back + t, lo, hi, c.obstacle_height_m));
+  l.boxes.push_back(column(x_back - depth, x_back + t, lo, lo + t, c.obstacle_height_m));
+  l.boxes.push_back(column(x_back - depth, x_back + t, hi - t, hi, c.obstacle_height_m));
+  l.description = format("pocket %.2f m wide, %.2f m deep, centre %+.2f m off the line", width, depth, offset) +
+                  format(", back wall at %.2f m", x_back - line.start.x());
+  return l;
+}
+
+/// A wall across the way from beyond one side of the area (at least 6 m wide, twice the
+/// planner's horizon) to an end 2 m to the horizon + 0.2 m past the line on the other: the way
+/// is round that end.
+Layout wide_wall(Draw& d, const Line& line, const SceneFamilyConfig& c, double y_lo, double y_hi) {
+  const double x0 = line.start.x() + d.uniform(2.4, 3.4), t = d.uniform(0.2, 0.4);
+  const double end = d.uniform(2.0, std::max(2.0, c.horizon_m + 0.2)), side = d.sign();
+  const double y_end = line.y_at(x0) + side * end;
+  Layout l;
+  l.boxes.push_back(side > 0 ? column(x0, x0 + t, y_lo, y_end, c.obstacle_height_m)
+                             : column(x0, x0 + t, y_end, y_hi, c.obstacle_height_m));
+  l.description = format("wall at %.2f m, its end %+.2f m off the line", x0 - line.start.x(), side * end);
+  return l;
+}
+
+/// A barrier across the whole area with two corridors through it: the one on the line is
+/// closed at its far end, the open one beside it.
+Layout dead_end(Draw& d, const Line& line, const SceneFamilyConfig& c, double y_lo, double y_hi) {
+  const double x0 = line.start.x() + d.uniform(1.8, 2.4), length = d.uniform(1.4, 2.2);
+  const double closed = d.uniform(c.gap_min_m, c.gap_max_m), open = d.uniform(c.gap_min_m, c.gap_max_m);
+  const double divider = d.uniform(0.3, 0.6), cap = d.uniform(0.2, 0.3), side = d.sign();
+  const double centre = line.y_at(x0 + 0.5 * length) + d.uniform(-0.3, 0.3);
+  // Lateral edges of the closed corridor, then the divider and the open corridor on `side`.
+  const double c_lo = centre - 0.5 * closed, c_hi = centre + 0.5 * closed;
+  const double o_lo = side > 0 ? c_hi + divider : c_lo - divider - open, o_hi = o_lo + open;
+  const double x1 = x0 + length, h = c.obstacle_height_m;
+  Layout l;
+  if (side > 0) {
+    l.boxes.push_back(column(x0, x1, y_lo, c_lo, h));
+    l.boxes.push_back(column(x0, x1, c_hi, o_lo, h));
+    l.boxes.push_back(column(x0, x1, o_hi, y_hi, h));
+  } else {
+    l.boxes.push_back(column(x0, x1, y_lo, o_lo, h));
+    l.boxes.push_back(column(x0, x1, o_hi, c_lo, h));
+    l.boxes.push_back(column(x0, x1, c_hi, y_hi, h));
+  }
+  l.boxes.push_back(column(x1 - cap, x1, c_lo, c_hi, h));
+  l.description = format("closed corridor %.2f m, open %.2f m ", closed, open) + (side > 0 ? "left" : "right") +
+                  format(", %.2f m long at %.2f m", length, x0 - line.start.x());
+  return l;
+}
+
+/// Two walls across the way: the first reaches from beyond one side of the area to 0.5-1.5 m
+/// past the line on the other, the second, 1.7-2.2 m behind it, the other way round.
+Layout s_bend(Draw& d, const Line& line, const SceneFamilyConfig& c, double y_lo, double y_hi) {
+  const double x1 = line.start.x() + d.uniform(1.8, 2.3), x2 = x1 + d.uniform(1.7, 2.2);
+  const double t1 = d.uniform(0.2, 0.35), t2 = d.uniform(0.2, 0.35);
+  const double e1 = d.uniform(0.5, 1.5), e2 = d.uniform(0.5, 1.5), side = d.sign();
+  const double h = c.obstacle_height_m;
+  // Wall 1 is open on `side`, wall 2 on the other.
+  const double end1 = line.y_at(x1) + side * e1, end2 = line.y_at(x2) - side * e2;
+  Layout l;
+  l.boxes.push_back(side > 0 ? column(x1, x1 + t1, y_lo, end1, h) : column(x1, x1 + t1, end1, y_hi, h));
+  l.boxes.push_back(side > 0 ? column(x2, x2 + t2, end2, y_hi, h) : column(x2, x2 + t2, y_lo, end2, h));
+  l.description = format("walls at %.2f and %.2f m, ", x1 - line.start.x(), x2 - line.start.x()) +
+                  format("ends %+.2f and %+.2f m off the line", side * e1, -side * e2);
+  return l;
+}
+
 }  // namespace
 
 std::pair<Eigen::Vector2d, Eigen::Vector2d> route_area(const Eigen::Vector3d& start, const Eigen::Vector3d& goal) {
@@ -157,12 +234,18 @@ std::optional<Scene> draw_scene(std::size_t index, unsigned family_seed, const S
     scene.start = line.start;
     scene.goal = line.goal;
     std::tie(scene.area_min, scene.area_max) = route_area(line.start, line.goal);
+    // Walls that span the way reach 2 m beyond the area the routes are searched in.
+    const double lo_y = scene.area_min.y() - 2.0, hi_y = scene.area_max.y() + 2.0;
     Layout layout;
     switch (scene.kind) {
       case SceneClass::kTwoColumns: layout = two_columns(d, line, config); break;
       case SceneClass::kColumnRow: layout = column_row(d, line, config); break;
-      case SceneClass::kDoorway: layout = doorway(d, line, config, scene.area_min.y() - 2.0, scene.area_max.y() + 2.0); break;
+      case SceneClass::kDoorway: layout = doorway(d, line, config, lo_y, hi_y); break;
       case SceneClass::kClutter: layout = clutter(d, line, config); break;
+      case SceneClass::kPocket: layout = pocket(d, line, config); break;
+      case SceneClass::kWideWall: layout = wide_wall(d, line, config, lo_y, hi_y); break;
+      case SceneClass::kDeadEnd: layout = dead_end(d, line, config, lo_y, hi_y); break;
+      case SceneClass::kSBend: layout = s_bend(d, line, config, lo_y, hi_y); break;
     }
     scene.world = World(std::move(layout.boxes), std::move(layout.cylinders), true);
     scene.description = std::move(layout.description);

@@ -19,9 +19,17 @@ enum class SceneClass {
   kColumnRow,   ///< three to five columns in a row across the way, gaps in the range
   kDoorway,     ///< a wall across the way with one doorway off the straight line
   kClutter,     ///< a field of thin columns and small boxes
+  // Scenes that defeat a planner which looks only as far as its horizon toward the goal:
+  kPocket,        ///< a cul-de-sac (a U) open toward the start, on or near the straight line
+  kWideWall,      ///< a wall across the way, wider than twice the planning horizon, the way round one end
+  kDeadEnd,       ///< two corridors through a barrier: the one on the line is closed at its far end
+  kSBend,         ///< two offset walls, the first open on one side, the second on the other
 };
-inline constexpr std::array<SceneClass, 4> kSceneClasses = {SceneClass::kTwoColumns, SceneClass::kColumnRow,
-                                                            SceneClass::kDoorway, SceneClass::kClutter};
+inline constexpr std::array<SceneClass, 8> kSceneClasses = {
+    SceneClass::kTwoColumns, SceneClass::kColumnRow, SceneClass::kDoorway, SceneClass::kClutter,
+    SceneClass::kPocket,     SceneClass::kWideWall,  SceneClass::kDeadEnd, SceneClass::kSBend};
+/// How many classes there are: scene i of a family is of class kSceneClasses[i % kSceneClassCount].
+inline constexpr std::size_t kSceneClassCount = kSceneClasses.size();
 const char* to_string(SceneClass c);
 
 /// What a family draws from; the defaults are the paper's team and planner.
@@ -34,6 +42,8 @@ struct SceneFamilyConfig {
   double team_radius_m = 0.87;     ///< drones at take-off lie within this of the start [m]
   double goal_tolerance_m = 0.5;   ///< obstacles keep clear of the goal by this plus the clearance [m]
   double check_cell_m = 0.05;      ///< cell of the solvability check's grid [m]
+  /// The planner's horizon [m]: a wide wall's open end lies 2 m to this plus 0.2 m off the line.
+  double horizon_m = 3.0;
   int max_draws = 100;             ///< redraws of an unsolvable scene before giving up (> 0)
 };
 
@@ -57,7 +67,7 @@ struct Scene {
 /// 1.5 m along x (the way scenes are drawn) and 4 m across.
 std::pair<Eigen::Vector2d, Eigen::Vector2d> route_area(const Eigen::Vector3d& start, const Eigen::Vector3d& goal);
 
-/// Draws scene `index` of the family `family_seed`: its class is kSceneClasses[index % 4],
+/// Draws scene `index` of the family `family_seed`: its class is kSceneClasses[index % 8],
 /// its geometry, start and goal come from a generator seeded by (family_seed, index) alone,
 /// so a scene never depends on how many others are drawn. A scene is solvable by
 /// construction: a route keeping `clearance_m` from the true geometry joins start and goal

@@ -44,6 +44,25 @@ struct OperatorScript {
     /// it [m], > 0: the team's spread (~0.5 m) plus the planner's radius (0.5 m).
     double clearance_m = 1.0;
   } suggestion;
+  /// When the operator model (PlanFollowingOperator) stops following the offered plan and
+  /// leads the marker along the true route to the goal (the shortest that keeps the
+  /// planner's clearance, with more room where the scene has it), and when it lets go again.
+  /// "Progress" is the shrinking of that route's length from the barycentre to the goal.
+  struct Lead {
+    /// It leads when the team has made less than stall_m [m] of progress in the last
+    /// stall_s [s] of following (> 0 both) ...
+    double stall_s = 6.0;
+    double stall_m = 0.5;
+    /// ... or when the offered plan has headed away (its point ahead no nearer the goal by
+    /// the route than the barycentre: into a dead end, or back) for away_s [s] (> 0).
+    double away_s = 1.0;
+    /// It lets go, and follows the plan again, once the team has made release_m [m] of
+    /// progress since it began leading and the plan has headed toward the goal for away_s.
+    double release_m = 1.0;
+    /// While leading, the marker goes to the route's point this far ahead of the team [m]
+    /// (the farthest point up to it that the team sees in a straight line).
+    double ahead_m = 2.5;
+  } lead;
 };
 
 /// The scripted operator of the experiment and of headless clients.

@@ -213,6 +213,20 @@ void read_operator(Section s, OperatorScript& c) {
     require_positive(suggestion, "clearance_m", c.suggestion.clearance_m);
     suggestion.finish();
   }
+  {
+    Section lead(s.get("lead"), s.child("lead"));
+    lead.read("stall_s", c.lead.stall_s);
+    lead.read("stall_m", c.lead.stall_m);
+    lead.read("away_s", c.lead.away_s);
+    lead.read("release_m", c.lead.release_m);
+    lead.read("ahead_m", c.lead.ahead_m);
+    require_positive(lead, "stall_s", c.lead.stall_s);
+    require_positive(lead, "stall_m", c.lead.stall_m);
+    require_positive(lead, "away_s", c.lead.away_s);
+    require_positive(lead, "release_m", c.lead.release_m);
+    require_positive(lead, "ahead_m", c.lead.ahead_m);
+    lead.finish();
+  }
   s.for_each("steps", [&](Section& w) {
     OperatorStep step;
     std::string kind = "waypoint";

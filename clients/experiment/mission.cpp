@@ -4,6 +4,7 @@
 #include "planner/core/planner.hpp"
 #include "sim/core/depth_sensor.hpp"
 #include "sim/core/drone_dynamics.hpp"
+#include "sim/core/plan_autopilot.hpp"
 #include "sim/core/scripted_operator.hpp"
 #include "team/core/control_round.hpp"
 
@@ -39,6 +40,18 @@ Eigen::Isometry3d body_pose(const sim::DroneState& d) {
   return T;
 }
 
+/// The autopilot of an autonomous run: the lead and speed of the script's first follow_plan
+/// step (the defaults of OperatorStep without one) and its leash.
+sim::PlanAutopilot autopilot_of(const sim::OperatorScript& script) {
+  sim::OperatorStep follow;
+  for (const auto& step : script.steps)
+    if (step.kind == sim::OperatorStep::Kind::kFollowPlan) {
+      follow = step;
+      break;
+    }
+  return sim::PlanAutopilot(follow.lead_m, follow.speed_mps, script.leash_m);
+}
+
 }  // namespace
 
 RunLog run_mission(const sim::Scenario& sc, Condition condition, unsigned seed, const MissionOptions& options) {
@@ -57,7 +70,10 @@ RunLog run_mission(const sim::Scenario& sc, Condition condition, unsigned seed, 
   // The server's loop: the same round, its plans and its local copy of the map answered at once.
   team::ControlRound round(sim::round_config(sc));
   sim::ScriptedOperator scripted(sc.operator_script);
-  sim::MarkerOperator& person = options.person ? *options.person : scripted;
+  sim::PlanAutopilot autopilot = autopilot_of(sc.operator_script);
+  sim::MarkerOperator& person = options.person                      ? *options.person
+                                : condition == Condition::kAutonomous ? static_cast<sim::MarkerOperator&>(autopilot)
+                                                                      : scripted;
   const sim::DepthSensor sensor(sc.sensor);
   std::mt19937 rng(seed);
 
@@ -148,15 +164,9 @@ RunLog run_mission(const sim::Scenario& sc, Condition condition, unsigned seed, 
     }
     log.time_to_goal_s = t;
 
-    Eigen::Vector3d marker = p_bar;
-    if (condition == Condition::kAutonomous) {
-      // Nobody pulls: a marker on the barycentre, moving with the team, is F_usr = 0 exactly.
-      round.set_marker(team::Marker{p_bar, round.mean_velocity()});
-    } else {
-      const auto plan_point = round.reference().point_ahead(person.current_lead_m());
-      marker = person.update(dt, p_bar, plan_point);
-      round.set_marker(team::Marker{marker, person.velocity()});
-    }
+    const auto plan_point = round.reference().point_ahead(person.current_lead_m());
+    const Eigen::Vector3d marker = person.update(dt, p_bar, plan_point);
+    round.set_marker(team::Marker{marker, person.velocity()});
     const auto report = control_and_fly(true);
 
     Sample s;

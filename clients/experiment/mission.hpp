@@ -15,7 +15,7 @@ namespace flockxr::experiment {
 enum class Condition {
   kBaseline,    ///< the operator pulls, J_usr off (rho_usr = 0)
   kShared,      ///< the operator pulls, J_usr on (the scenario's rho_usr)
-  kAutonomous,  ///< no operator: F_usr = 0 throughout, the team follows the planner's plans to the goal
+  kAutonomous,  ///< no operator: an autopilot drags the marker along the offered plan (sim::PlanAutopilot), J_usr off
 };
 const char* to_string(Condition c);
 
@@ -52,8 +52,9 @@ struct RunLog {
 
 /// What a study varies in a run besides the scenario.
 struct MissionOptions {
-  /// The operator moving the marker; null: the scenario's scripted operator. Not owned.
-  /// Unused in Condition::kAutonomous, which has none.
+  /// The operator moving the marker; null: the scenario's scripted operator, or in
+  /// Condition::kAutonomous a sim::PlanAutopilot with the lead and speed of the script's first
+  /// follow_plan step and its leash. Not owned.
   sim::MarkerOperator* person = nullptr;
   /// Only the first drone's depth camera fills the map (the paper's perception, A_0), not
   /// every drone's (the fused map).
@@ -68,9 +69,8 @@ struct MissionOptions {
 /// control (every drone below 0.05 m/s, 1-10 s), and the operator takes control a seeded
 /// moment later (RunLog::takeover_delay_s, within one replan period); the run's clock and
 /// samples start then, where a client's measurement through the server starts. In
-/// Condition::kAutonomous nobody takes control: from that moment the team follows its plans
-/// with no pull (the round is given a marker on the barycentre moving with the team, so
-/// F_usr = 0 exactly and the loop does not hold), and the planner's rho_usr is 0. The
+/// Condition::kAutonomous the planner's rho_usr is 0 and, unless options.person is given,
+/// the marker is an autopilot's that follows the plan (sim::PlanAutopilot). The
 /// planner's search is bounded by max_expansions only (PlannerConfig::wall_clock_budget off),
 /// so a run is deterministic for a scenario, condition and seed, under any load.
 RunLog run_mission(const sim::Scenario& scenario, Condition condition, unsigned seed, const MissionOptions& options = {});

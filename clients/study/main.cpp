@@ -149,7 +149,7 @@ int main(int argc, char** argv) {
   CLI::App app{"Tests the paper's claim (baseline: J_usr off, shared control: J_usr on, beside an autonomous team "
                "with no operator) on a seeded family of scenes, and the paper's scene's sensitivity to its parameters."};
   std::string out_dir, scenario_path = FLOCKXR_DEFAULT_SCENARIO;
-  int scenes = 0, seeds = 3, family_seed = 1, only_scene = -1;
+  int scenes = 0, seeds = 3, family_seed = 1, only_scene = -1, held_out = -1;
   unsigned jobs = std::max(2u, std::thread::hardware_concurrency());
   bool sensitivity = false, trace = false;
   double min_success = 0.0;
@@ -160,6 +160,10 @@ int main(int argc, char** argv) {
   app.add_option("--family", scenes, "Scenes of the family to fly (0: none)")->check(CLI::Range(0, 1000));
   app.add_option("--seeds", seeds, "Seeds per scene and condition")->check(CLI::Range(1, 100))->capture_default_str();
   app.add_option("--family-seed", family_seed, "Seed that draws the family")->check(CLI::Range(0, 1 << 30))->capture_default_str();
+  app.add_option("--held-out", held_out,
+                 "Also draw and fly a second family of as many scenes with this family seed (DIR/held_out/), and write "
+                 "DIR/families.md with both families side by side")
+      ->check(CLI::Range(0, 1 << 30));
   app.add_option("--scene", only_scene, "Fly only this scene of the family (its index, as in runs.csv), to reproduce a run")
       ->check(CLI::Range(0, 999));
   app.add_option("--jobs", jobs, "Runs flown at once")->check(CLI::Range(1, 64))->capture_default_str();
@@ -173,6 +177,11 @@ int main(int argc, char** argv) {
   app.add_option("--paired-runs", paired_runs,
                  "Instead: print the paired differences with intervals of flockxr-experiment's runs.csv");
   CLI11_PARSE(app, argc, argv);
+  if (held_out >= 0 && held_out == family_seed) {
+    std::cerr << "flockxr-study: --held-out " << held_out << " is the development family's seed: a held-out family needs "
+              << "another\n";
+    return 2;
+  }
   if (!paired_runs.empty()) return paired_experiment_runs(paired_runs);
   if (scenes == 0 && !sensitivity) {
     std::cerr << "flockxr-study: nothing to do: give --family N and/or --sensitivity\n";
@@ -201,13 +210,13 @@ int main(int argc, char** argv) {
     return 2;
   }
   // Names each job's trace file when traces are wanted.
-  const auto name_traces = [&](std::vector<study::Job>& list) {
+  const auto name_traces = [&](std::vector<study::Job>& list, const std::string& dir) {
     if (!trace) return;
     for (auto& j : list) {
       std::string group = j.group;
       for (char& ch : group)
         if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-      j.trace_path = out_dir + "/traces/" + group + "_" + std::to_string(j.scene.index) + "_" +
+      j.trace_path = dir + "/traces/" + group + "_" + std::to_string(j.scene.index) + "_" +
                      experiment::to_string(j.condition) + "_" + std::to_string(j.seed) + ".csv";
     }
   };
@@ -224,43 +233,70 @@ int main(int argc, char** argv) {
   int status = 0;
 
   if (scenes > 0) {
+    if (only_scene >= scenes) {
+      std::cerr << "flockxr-study: --scene " << only_scene << " is not in a family of " << scenes << " scenes\n";
+      return 2;
+    }
     sim::SceneFamilyConfig family_config;
     family_config.clearance_m = base.planner.robot_radius_m;
     family_config.flight_height_m = study::formation_centre(base).z();
     family_config.goal_tolerance_m = base.loop.goal_tolerance_m;
     family_config.horizon_m = base.planner.horizon_m;
-    const auto family = sim::draw_family(static_cast<std::size_t>(scenes), static_cast<unsigned>(family_seed), family_config);
-    if (!family.error.empty()) {
-      std::cerr << "flockxr-study: " << family.error << "\n";
-      return 2;
-    }
-    if (only_scene >= scenes) {
-      std::cerr << "flockxr-study: --scene " << only_scene << " is not in a family of " << scenes << " scenes\n";
-      return 2;
-    }
     const auto person = study::operator_model(base);
-    std::vector<sim::Scene> flown;
-    for (const auto& scene : family.scenes)
-      if (only_scene < 0 || scene.index == static_cast<std::size_t>(only_scene)) flown.push_back(scene);
-    std::vector<study::Job> list;
-    for (const auto& scene : flown)
-      for (int seed = 1; seed <= seeds; ++seed)
-        for (const auto c : study::kConditions)
-          list.push_back({"family", scene, study::scene_scenario(base, scene), person, c, static_cast<unsigned>(seed), false, ""});
-    name_traces(list);
-    const auto runs = study::fly_all(list, jobs, "family");
-    if (trace_errors(runs)) return 1;
-    if (auto e = study::write_family_report(out_dir, flown, runs, command, 1); !e.empty()) {
-      std::cerr << "flockxr-study: " << e << "\n";
-      return 1;
+    // One family: drawn from its seed, flown in every condition, reported into `dir`.
+    const auto fly_family = [&](unsigned seed_of_family, const std::string& dir,
+                                std::vector<study::RunResult>& runs) -> int {
+      const auto family = sim::draw_family(static_cast<std::size_t>(scenes), seed_of_family, family_config);
+      if (!family.error.empty()) {
+        std::cerr << "flockxr-study: family seed " << seed_of_family << ": " << family.error << "\n";
+        return 2;
+      }
+      std::vector<sim::Scene> flown;
+      for (const auto& scene : family.scenes)
+        if (only_scene < 0 || scene.index == static_cast<std::size_t>(only_scene)) flown.push_back(scene);
+      std::vector<study::Job> list;
+      for (const auto& scene : flown)
+        for (int seed = 1; seed <= seeds; ++seed)
+          for (const auto c : study::kConditions)
+            list.push_back({"family", scene, study::scene_scenario(base, scene), person, c, static_cast<unsigned>(seed), false, ""});
+      name_traces(list, dir);
+      runs = study::fly_all(list, jobs, "family " + std::to_string(seed_of_family));
+      if (trace_errors(runs)) return 1;
+      if (auto e = study::write_family_report(dir, flown, runs, command, 1); !e.empty()) {
+        std::cerr << "flockxr-study: " << e << "\n";
+        return 1;
+      }
+      std::printf("family seed %u:\n", seed_of_family);
+      const int checked = check(runs, min_success);
+      std::printf("wrote %s/table.md, table.csv, runs.csv, success.svg, scenes.svg, paired_*.svg\n", dir.c_str());
+      return checked;
+    };
+    std::vector<study::RunResult> development, held;
+    if (const int e = fly_family(static_cast<unsigned>(family_seed), out_dir, development); e == 1 || e == 2) return e;
+    else status = std::max(status, e);
+    if (held_out >= 0) {
+      const std::string dir = out_dir + "/held_out";
+      std::filesystem::create_directories(trace ? dir + "/traces" : dir, ec);
+      if (ec) {
+        std::cerr << "flockxr-study: cannot create " << dir << ": " << ec.message() << "\n";
+        return 2;
+      }
+      if (const int e = fly_family(static_cast<unsigned>(held_out), dir, held); e == 1 || e == 2) return e;
+      else status = std::max(status, e);
+      const std::vector<study::FamilyRuns> both{
+          {"development (family seed " + std::to_string(family_seed) + ")", &development},
+          {"held out (family seed " + std::to_string(held_out) + ")", &held}};
+      if (auto e = study::write_families_table(out_dir + "/families.md", both, command); !e.empty()) {
+        std::cerr << "flockxr-study: " << e << "\n";
+        return 1;
+      }
+      std::printf("wrote %s/families.md (both families side by side)\n", out_dir.c_str());
     }
-    status = check(runs, min_success);
-    std::printf("wrote %s/table.md, table.csv, runs.csv, success.svg, scenes.svg, paired_*.svg\n", out_dir.c_str());
   }
   if (sensitivity) {
     const auto variants = study::paper_variants();
     auto list = study::sensitivity_jobs(base, variants, static_cast<unsigned>(seeds));
-    name_traces(list);
+    name_traces(list, out_dir);
     const auto runs = study::fly_all(list, jobs, "sensitivity");
     if (trace_errors(runs)) return 1;
     if (auto e = study::write_sensitivity_report(out_dir, variants, runs, command); !e.empty()) {

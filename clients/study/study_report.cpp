@@ -8,6 +8,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <tuple>
 
@@ -430,6 +431,54 @@ std::string write_family_report(const std::string& dir, const std::vector<sim::S
   if (auto e = write_paired_plots(dir, pairs); !e.empty()) return e;
   if (auto e = write_success_plot(dir, runs); !e.empty()) return e;
   return write_scene_plot(dir, scenes, pairs);
+}
+
+std::string write_families_table(const std::string& path, const std::vector<FamilyRuns>& families,
+                                 const std::string& command) {
+  std::ostringstream md;
+  md << "# Families side by side\n\n`" << command << "`\n\nEach cell: reached the goal k/n [95 % Wilson interval]; "
+     << "time to goal [s] (mean over the runs that reached); mean user force [N].\n\n| class | condition |";
+  for (const auto& f : families) md << " " << f.name << " |";
+  md << "\n|---|---|";
+  for (std::size_t i = 0; i < families.size(); ++i) md << "---|";
+  md << "\n";
+  auto cell = [](const std::vector<const RunResult*>& in) {
+    if (in.empty()) return std::string("-");
+    const auto s = summarize(in);
+    const auto w = wilson_interval(s.reached, s.runs);
+    return std::to_string(s.reached) + "/" + std::to_string(s.runs) + " [" + fmt(100.0 * w.lo, 0) + ", " +
+           fmt(100.0 * w.hi, 0) + "] %; " + (s.reached ? fmt(mean_sd(in, 1).first, 1) + " s" : std::string("-")) + "; " +
+           fmt(mean_sd(in, 5).first) + " N";
+  };
+  auto select = [](const std::vector<RunResult>& runs, std::optional<sim::SceneClass> k, Condition c) {
+    std::vector<const RunResult*> in;
+    for (const RunResult& r : runs)
+      if (r.condition == c && (!k || r.kind == *k)) in.push_back(&r);
+    return in;
+  };
+  std::vector<std::optional<sim::SceneClass>> scopes;
+  for (const auto k : sim::kSceneClasses) scopes.emplace_back(k);
+  scopes.emplace_back(std::nullopt);
+  for (const auto& k : scopes)
+    for (const auto c : kConditions) {
+      md << "| " << (k ? sim::to_string(*k) : "all") << " | " << experiment::to_string(c) << " |";
+      for (const auto& f : families) md << " " << cell(select(*f.runs, k, c)) << " |";
+      md << "\n";
+    }
+  md << "\nPaired differences shared - baseline over every pair, mean [95 % bootstrap interval, scenes resampled]:\n\n"
+     << "| metric |";
+  for (const auto& f : families) md << " " << f.name << " |";
+  md << "\n|---|";
+  for (std::size_t i = 0; i < families.size(); ++i) md << "---|";
+  md << "\n";
+  for (std::size_t m : {3u, 4u, 5u}) {
+    md << "| " << kLabels[m] << " |";
+    for (const auto& f : families) md << " " << fmt(paired_difference(pair_runs(*f.runs), m, 1)) << " |";
+    md << "\n";
+  }
+  std::ofstream out(path);
+  out << md.str();
+  return out ? "" : "cannot write " + path;
 }
 
 }  // namespace flockxr::study

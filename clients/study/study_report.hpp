@@ -50,6 +50,19 @@ std::string write_family_report(const std::string& dir, const std::vector<sim::S
                                 const std::vector<RunResult>& runs, const std::string& command,
                                 unsigned bootstrap_seed);
 
+/// A family's name and its runs, for write_families_table.
+struct FamilyRuns {
+  std::string name;
+  const std::vector<RunResult>* runs = nullptr;
+};
+
+/// Writes `path` (markdown): for each scene class and condition, each family's success rate
+/// with its 95 % Wilson interval, mean time to goal (runs that reached) and mean user force,
+/// side by side; then every condition over all classes, and the paired differences shared -
+/// baseline of obstacle and inter-agent distance and pull per family. `command` is printed.
+std::string write_families_table(const std::string& path, const std::vector<FamilyRuns>& families,
+                                 const std::string& command);
+
 /// runs.csv's header and one run's line (shared with the sensitivity report).
 std::string runs_csv_header();
 std::string runs_csv_line(const RunResult& r, double route_gap);

@@ -1,6 +1,7 @@
 #include "study_runner.hpp"
 
 #include "report.hpp"
+#include "sim/core/plan_autopilot.hpp"
 
 #include <atomic>
 #include <chrono>
@@ -14,8 +15,12 @@ namespace flockxr::study {
 RunResult fly(const Job& job) {
   sim::PlanFollowingOperator person(job.person, job.scene.world, job.scene.start, job.scene.goal, job.scene.area_min,
                                     job.scene.area_max);
+  // The team alone: an autopilot with the operator model's lead, speed and leash drags the
+  // marker along the plan (it never suggests nor leads).
+  sim::PlanAutopilot autopilot(job.person.lead_m, job.person.follow_speed_mps, job.person.leash_m);
   experiment::MissionOptions options;
-  options.person = &person;
+  options.person = job.condition == experiment::Condition::kAutonomous ? static_cast<sim::MarkerOperator*>(&autopilot)
+                                                                       : &person;
   options.map_from_first_drone_only = job.map_from_first_drone_only;
   const auto log = experiment::run_mission(job.scenario, job.condition, job.seed, options);
 

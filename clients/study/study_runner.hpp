@@ -17,7 +17,7 @@
 namespace flockxr::study {
 
 /// The conditions a family is flown in: the paper's two (the operator model in both) and the
-/// team alone.
+/// team alone (an autopilot that follows the plan, J_usr off).
 inline constexpr std::array<experiment::Condition, 3> kConditions = {
     experiment::Condition::kBaseline, experiment::Condition::kShared, experiment::Condition::kAutonomous};
 
@@ -67,7 +67,8 @@ struct RunResult {
 };
 
 /// Flies one job (a PlanFollowingOperator on the job's scene, run_mission, the metrics); in
-/// Condition::kAutonomous the operator is built but never asked.
+/// Condition::kAutonomous a sim::PlanAutopilot with the operator model's lead, follow speed
+/// and leash instead (it only follows the plan).
 RunResult fly(const Job& job);
 
 /// Flies every job on `workers` threads (>= 1), printing a progress line on stderr prefixed

@@ -129,6 +129,13 @@ operator:                        # the scripted operator of Fig. 3
     within_m: 1.25               # its moment: the barycentre's true clearance first falls below this [m]
     ahead_m: 2.5                 # it sends the marker to the safer route's point this far ahead of the team [m]
     clearance_m: 1.0             # the safer route keeps this clearance where the scene allows it [m]
+  lead:                          # when the operator model leads the marker along the true route to the goal
+                                 # (the shortest keeping planner.robot_radius_m, roomier where the scene allows)
+    stall_s: 6.0                 # it leads when the team made less than stall_m of progress along that route
+    stall_m: 0.5                 #   in the last stall_s of following [s, m] ...
+    away_s: 1.0                  # ... or the offered plan headed away from the goal along it for away_s [s];
+    release_m: 1.0               # it lets go after release_m of progress once the plan heads on for away_s [m]
+    ahead_m: 2.5                 # while leading, the marker goes to the route's point this far ahead [m]
   steps:
     # t ~ 2-8 s: drags the team along the plan the planner offers
     - {kind: follow_plan, lead_m: 1.5, speed_mps: 0.4, duration_s: 6.0}

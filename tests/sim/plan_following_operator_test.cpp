@@ -1,3 +1,4 @@
+#include "sim/core/plan_autopilot.hpp"
 #include "sim/core/plan_following_operator.hpp"
 #include "sim/core/route_field.hpp"
 #include "sim/core/scene_family.hpp"
@@ -215,4 +216,20 @@ TEST_CASE("with its ends outside the area the operator model has no safer route 
   Vector3d p_bar(2.0, -0.1, 1.0);  // within suggest_within_m of a column
   for (int k = 0; k < 500; ++k) person.update(0.02, p_bar, p_bar + Vector3d(1, 0, 0));
   CHECK_FALSE(person.suggestion());
+}
+
+TEST_CASE("the autopilot of the team alone drags the marker along the plan on its leash and rests without one") {
+  PlanAutopilot autopilot(1.5, 0.4, 2.0);
+  Vector3d p_bar(0, 0, 1);
+  CHECK(autopilot.current_lead_m() == 1.5);
+  // No plan yet: the marker rests on the team.
+  CHECK(autopilot.update(0.02, p_bar, std::nullopt) == p_bar);
+  CHECK(autopilot.velocity().norm() == 0.0);
+  // A plan point far ahead: the hand moves at 0.4 m/s and stops at the 2 m leash.
+  for (int k = 0; k < 500; ++k) {
+    const Vector3d m = autopilot.update(0.02, p_bar, Vector3d(10, 0, 1));
+    CHECK((m - p_bar).norm() <= 2.0 + 1e-9);
+  }
+  CHECK(autopilot.update(0.02, p_bar, Vector3d(10, 0, 1)).x() == doctest::Approx(2.0).epsilon(0.01));
+  CHECK(autopilot.velocity().norm() < 1e-9);  // held by the leash
 }

@@ -151,8 +151,10 @@ TEST_CASE("every scene of a family is of its class, within its ranges, clear at 
       }
       case SceneClass::kWideWall: {
         REQUIRE(boxes.size() == 1);
-        const double width = boxes[0].max.y() - boxes[0].min.y();
-        CHECK(width > 2.0 * c.horizon_m);
+        // Its end is farther than the horizon from the straight line.
+        const double x = boxes[0].min.x(), t = (x - s.start.x()) / (s.goal.x() - s.start.x());
+        const double line_y = s.start.y() + t * (s.goal.y() - s.start.y());
+        CHECK(std::min(std::abs(boxes[0].min.y() - line_y), std::abs(boxes[0].max.y() - line_y)) >= c.horizon_m - 1e-9);
         CHECK((boxes[0].min.y() < s.area_min.y()) != (boxes[0].max.y() > s.area_max.y()));  // open at one end only
         break;
       }

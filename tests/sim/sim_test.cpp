@@ -155,6 +155,25 @@ TEST_CASE("the operator model's suggestion and the team's standoff are scenario 
   CHECK(r.error.find("team: standoff_brake_mps2 must be > 0 and at most max_accel_mps2") != std::string::npos);
 }
 
+TEST_CASE("when the operator model leads is a scenario key, operator.lead, checked with reasons") {
+  const std::string head = "goal: [1, 2, 3]\ndrones: [{position: [0, 0, 1]}]\n";
+  auto r = parse_scenario(head + "operator: {lead: {stall_s: 4, stall_m: 0.3, away_s: 2, release_m: 1.5, ahead_m: 2}}\n");
+  REQUIRE_MESSAGE(r.scenario.has_value(), r.error);
+  const auto person = operator_config_from_script(r.scenario->operator_script);
+  CHECK(person.lead.stall_s == 4.0);
+  CHECK(person.lead.stall_m == 0.3);
+  CHECK(person.lead.away_s == 2.0);
+  CHECK(person.lead.release_m == 1.5);
+  CHECK(person.lead.ahead_m == 2.0);
+  r = parse_scenario(head);
+  REQUIRE(r.scenario);
+  CHECK(operator_config_from_script(r.scenario->operator_script).lead.stall_s == 6.0);
+  r = parse_scenario(head + "operator: {lead: {away_s: 0}}\n");
+  CHECK(r.error.find("operator.lead.away_s: must be > 0") != std::string::npos);
+  r = parse_scenario(head + "operator: {lead: {stall: 3}}\n");
+  CHECK(r.error.find("operator.lead.stall: is not a known key") != std::string::npos);
+}
+
 TEST_CASE("the drone radius and the separation margin are scenario keys: the floor between drones, checked with reasons") {
   const std::string head = "goal: [1, 2, 3]\ndrones: [{position: [0, 0, 1]}]\n";
   auto r = parse_scenario(head + "team: {drone_radius_m: 0.25, separation_margin_m: 0.05}\n");

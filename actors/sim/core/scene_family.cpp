@@ -156,12 +156,12 @@ Layout pocket(Draw& d, const Line& line, const SceneFamilyConfig& c) {
   return l;
 }
 
-/// A wall across the way from beyond one side of the area (at least 6 m wide, twice the
-/// planner's horizon) to an end 2 m to the horizon + 0.2 m past the line on the other: the way
-/// is round that end.
+/// A wall across the way from beyond one side of the area to an end the planner's horizon to
+/// 0.5 m more past the line on the other (wider than the horizon on either side of the line):
+/// the way is round that end.
 Layout wide_wall(Draw& d, const Line& line, const SceneFamilyConfig& c, double y_lo, double y_hi) {
   const double x0 = line.start.x() + d.uniform(2.4, 3.4), t = d.uniform(0.2, 0.4);
-  const double end = d.uniform(2.0, std::max(2.0, c.horizon_m + 0.2)), side = d.sign();
+  const double end = d.uniform(c.horizon_m, c.horizon_m + 0.5), side = d.sign();
   const double y_end = line.y_at(x0) + side * end;
   Layout l;
   l.boxes.push_back(side > 0 ? column(x0, x0 + t, y_lo, y_end, c.obstacle_height_m)

@@ -21,7 +21,7 @@ enum class SceneClass {
   kClutter,     ///< a field of thin columns and small boxes
   // Scenes that defeat a planner which looks only as far as its horizon toward the goal:
   kPocket,        ///< a cul-de-sac (a U) open toward the start, on or near the straight line
-  kWideWall,      ///< a wall across the way, wider than twice the planning horizon, the way round one end
+  kWideWall,      ///< a wall across the way, its end farther than the planning horizon off the line
   kDeadEnd,       ///< two corridors through a barrier: the one on the line is closed at its far end
   kSBend,         ///< two offset walls, the first open on one side, the second on the other
 };
@@ -42,7 +42,7 @@ struct SceneFamilyConfig {
   double team_radius_m = 0.87;     ///< drones at take-off lie within this of the start [m]
   double goal_tolerance_m = 0.5;   ///< obstacles keep clear of the goal by this plus the clearance [m]
   double check_cell_m = 0.05;      ///< cell of the solvability check's grid [m]
-  /// The planner's horizon [m]: a wide wall's open end lies 2 m to this plus 0.2 m off the line.
+  /// The planner's horizon [m]: a wide wall's open end lies this to 0.5 m more off the line.
   double horizon_m = 3.0;
   int max_draws = 100;             ///< redraws of an unsolvable scene before giving up (> 0)
 };

@@ -264,13 +264,14 @@ add_test(NAME "lint: no doctest test name holds a semicolon (ctest would run not
          COMMAND sh -c "! grep -rnE 'TEST_CASE\\(\"[^\"]*;' '${CMAKE_CURRENT_SOURCE_DIR}'")
 
 # The scene family study: its statistics and pairing (doctest), and a small family flown
-# end to end as the method's bar (8 scenes x 2 conditions x 1 seed; about 10-20 s on 2 idle cores).
+# end to end as the method's bar (8 scenes, one per class, x 3 conditions x 1 seed; 38 s of CPU,
+# about 20-25 s on 2 idle cores).
 add_executable(flockxr_study_tests study/paired_stats_test.cpp)
 target_link_libraries(flockxr_study_tests PRIVATE flockxr_study_core flockxr_doctest_main flockxr::options)
 doctest_discover_tests(flockxr_study_tests TEST_PREFIX "study: ")
-add_test(NAME "study: both conditions reach the goal on 95 % of a small scene family with no collision"
+add_test(NAME "study: shared control reaches the goal on every class of a small scene family and no run collides"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study/study_family_test.sh $<TARGET_FILE:flockxr-study>)
-set_tests_properties("study: both conditions reach the goal on 95 % of a small scene family with no collision"
+set_tests_properties("study: shared control reaches the goal on every class of a small scene family and no run collides"
                      PROPERTIES TIMEOUT 600)
 
 # libFuzzer targets, in their own build (scripts/fuzz.sh configures build-fuzz/ with clang).

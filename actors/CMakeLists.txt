@@ -21,6 +21,7 @@ add_subdirectory(drone)
 # The actors (CAF): thin wrappers that move messages and time around the cores.
 flockxr_find_caf()
 add_library(flockxr_actors
+  common/message_types.cpp
   session/session_actor.cpp
   map/map_actor.cpp
   planner/planner_actor.cpp

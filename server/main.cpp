@@ -1,6 +1,7 @@
 // flockxr-server: sessions whose drones are simulated in-process or fly over the DDS drone
 // link, served over HTTP + WebSocket.
 #include "common/log/log.hpp"
+#include "common/message_types.hpp"
 #include "config/server_config.hpp"
 #include "dds/dds_link.hpp"
 #include "dds/ros2_definitions.hpp"
@@ -150,7 +151,7 @@ int main(int argc, char** argv) {
   const char* scheme = config.net.tls.enabled ? "https" : "http";
   const char* ws_scheme = config.net.tls.enabled ? "wss" : "ws";
 
-  caf::actor_system_config cfg;
+  flockxr::actors::ActorSystemConfig cfg;
   cfg.set("scheduler.policy", caf::atom("sharing"));  // wakes workers at once: no polling sleeps, less CPU
   caf::actor_system system{cfg};
   if (!replay_path.empty()) return serve_replays(system, config, replay_path, run_for_s);
@@ -168,14 +169,14 @@ int main(int argc, char** argv) {
     log::error("dds", link_error);
     return 1;
   }
-  const server::RemoteDroneSpawner remote = [&](std::size_t index, const sim::DroneSpawn& spawn, caf::actor team,
-                                                caf::actor map) {
-    caf::actor actor;
+  const server::RemoteDroneSpawner remote = [&](std::size_t index, const sim::DroneSpawn& spawn, actors::team_actor team,
+                                                actors::map_actor map) {
+    actors::remote_drone_actor actor;
     link_error = link->add_drone(spawn, [&](dds::CommandSink sink) {
-      actor = system.spawn(actors::remote_drone_actor, actors::RemoteDroneConfig{index, spawn.id, std::move(sink)}, team, map);
+      actor = actors::spawn_remote_drone(system, actors::RemoteDroneConfig{index, spawn.id, std::move(sink)}, team, map);
       return actor;
     });
-    return link_error.empty() ? actor : caf::actor{};
+    return link_error.empty() ? actors::drone_actor(actor) : actors::drone_actor{};
   };
 
   // Recordings open before any session starts: a directory that cannot be written stops the server here.
@@ -237,7 +238,7 @@ int main(int argc, char** argv) {
       const auto it = session_of_drone.find(drone);
       if (it == session_of_drone.end()) return;
       const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_at).count();
-      caf::anon_send(it->second, actors::frame_atom::value, protocol::encode_drone_report({drone, t, text}));
+      caf::anon_send(it->second, actors::broadcast_atom::value, actors::WireFrame{protocol::encode_drone_report({drone, t, text})});
     });
   auto stop_all = [&] {
     if (link) {

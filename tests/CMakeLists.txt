@@ -107,7 +107,7 @@ add_executable(flockxr_log_tests log/log_test.cpp)
 target_link_libraries(flockxr_log_tests PRIVATE flockxr::log flockxr_net flockxr_doctest_main flockxr::options)
 doctest_discover_tests(flockxr_log_tests TEST_PREFIX "server: log: ")
 
-add_executable(flockxr_core_actor_tests session/core_actors_test.cpp)
+add_executable(flockxr_core_actor_tests session/core_actors_test.cpp session/message_types_test.cpp)
 target_link_libraries(flockxr_core_actor_tests PRIVATE flockxr::actors flockxr_wire_generated flockxr_test_support flockxr::options)
 add_test(NAME "actors: map deltas and the team loop on the test coordinator" COMMAND flockxr_core_actor_tests)
 

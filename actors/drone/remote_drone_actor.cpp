@@ -2,24 +2,45 @@
 
 #include "drone/core/heading.hpp"
 
-#include <memory>
+#include <caf/actor_system.hpp>
+#include <caf/stateful_actor.hpp>
+#include <caf/typed_event_based_actor.hpp>
 
 namespace flockxr::actors {
+namespace {
 
-caf::behavior remote_drone_actor(caf::event_based_actor* self, RemoteDroneConfig config, caf::actor team, caf::actor map) {
-  auto heading = std::make_shared<drone::HeadingRule>();
+struct RemoteDroneState {
+  RemoteDroneConfig config;
+  team_actor team;
+  map_actor map;
+  drone::HeadingRule heading;
+};
+
+remote_drone_actor::behavior_type remote_drone_fn(remote_drone_actor::stateful_pointer<RemoteDroneState> self,
+                                                  RemoteDroneConfig config, team_actor team, map_actor map) {
+  self->state.config = std::move(config);
+  self->state.team = std::move(team);
+  self->state.map = std::move(map);
   return {
-      [=](odom_atom, const sim::DroneState& state, double stamp_s) {
-        heading->on_odometry(state.yaw_rad);
-        self->send(team, odom_atom::value, config.index, state, stamp_s);
+      [self](odom_atom, const sim::DroneState& state, double stamp_s) {
+        self->state.heading.on_odometry(state.yaw_rad);
+        self->send(self->state.team, odom_atom::value, self->state.config.index, state, stamp_s);
       },
-      [=](cloud_atom, const Cloud& cloud, const Eigen::Isometry3d& pose) { self->send(map, cloud_atom::value, cloud, pose); },
-      [=](lost_atom) { self->send(team, lost_atom::value, config.index); },
-      [=](command_atom, sim::DroneCommand command) {
-        command.yaw_rad = heading->heading(command);
-        if (config.send_command) config.send_command(command);
+      [self](cloud_atom, const Cloud& cloud, const Eigen::Isometry3d& pose) {
+        self->send(self->state.map, cloud_atom::value, cloud, pose);
+      },
+      [self](lost_atom) { self->send(self->state.team, lost_atom::value, self->state.config.index); },
+      [self](command_atom, sim::DroneCommand command) {
+        command.yaw_rad = self->state.heading.heading(command);
+        if (self->state.config.send_command) self->state.config.send_command(command);
       },
   };
+}
+
+}  // namespace
+
+remote_drone_actor spawn_remote_drone(caf::actor_system& system, RemoteDroneConfig config, team_actor team, map_actor map) {
+  return system.spawn(remote_drone_fn, std::move(config), std::move(team), std::move(map));
 }
 
 }  // namespace flockxr::actors

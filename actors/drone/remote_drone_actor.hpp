@@ -1,6 +1,8 @@
 #pragma once
 
-#include "common/messages.hpp"
+#include "drone/remote_drone_interface.hpp"
+
+#include <caf/fwd.hpp>
 
 #include <functional>
 #include <string>
@@ -15,10 +17,10 @@ struct RemoteDroneConfig {
   std::function<void(const sim::DroneCommand&)> send_command;
 };
 
-/// The actor of a remote drone: the link hands it (odom, DroneState, stamp), (cloud, Cloud,
-/// Isometry3d) and (lost); it forwards them to the team as (odom, index, ...) / (lost, index)
-/// and to the map, and writes the team's (command, DroneCommand) to the drone with the
+/// Spawns the actor of a remote drone: the link hands it (odom, DroneState, stamp), (cloud,
+/// Cloud, Isometry3d) and (lost); it forwards them to the team as (odom, index, ...) / (lost,
+/// index) and to the map, and writes the team's (command, DroneCommand) to the drone with the
 /// heading of drone::HeadingRule (the team law's yaw, else toward the commanded motion).
-caf::behavior remote_drone_actor(caf::event_based_actor* self, RemoteDroneConfig config, caf::actor team, caf::actor map);
+remote_drone_actor spawn_remote_drone(caf::actor_system& system, RemoteDroneConfig config, team_actor team, map_actor map);
 
 }  // namespace flockxr::actors

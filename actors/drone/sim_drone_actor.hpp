@@ -1,9 +1,13 @@
 #pragma once
 
-#include "common/messages.hpp"
+#include "drone/drone_interface.hpp"
+#include "map/map_interface.hpp"
 #include "sim/core/depth_sensor.hpp"
 #include "sim/core/drone_dynamics.hpp"
 #include "sim/core/world.hpp"
+#include "team/team_interface.hpp"
+
+#include <caf/fwd.hpp>
 
 #include <memory>
 #include <string>
@@ -22,11 +26,11 @@ struct SimDroneConfig {
   unsigned seed = 1;
 };
 
-/// One simulated drone: integrates its dynamics toward the last command in fixed steps of
-/// 1 / `rate_hz`, due on a fixed grid of the actor's clock (it keeps real time; it catches up
-/// when a timer fires late and restarts the grid when more than two steps behind),
-/// sends (odom, index, state) to the team at that rate and its depth cloud to the map at the
-/// sensor's rate. A drone without commands hovers where it is.
-caf::behavior sim_drone_actor(caf::event_based_actor* self, SimDroneConfig config, caf::actor team, caf::actor map);
+/// Spawns one simulated drone: it integrates its dynamics toward the last command in fixed
+/// steps of 1 / `rate_hz`, due on a fixed grid of the actor's clock (it keeps real time; it
+/// catches up when a timer fires late and restarts the grid when more than two steps behind),
+/// sends (odom, index, state, stamp) to the team at that rate and its depth cloud to the map at
+/// the sensor's rate. A drone without commands hovers where it is.
+drone_actor spawn_sim_drone(caf::actor_system& system, SimDroneConfig config, team_actor team, map_actor map);
 
 }  // namespace flockxr::actors

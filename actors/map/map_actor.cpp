@@ -4,70 +4,84 @@
 #include "map/core/occupancy_map.hpp"
 #include "protocol/codec.hpp"
 
+#include <caf/actor_system.hpp>
+#include <caf/stateful_actor.hpp>
+#include <caf/typed_event_based_actor.hpp>
+
 #include <chrono>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace flockxr::actors {
 namespace {
 
+/// (publish): time to publish what changed since the last publication (the actor's own timer).
+using publish_atom = caf::atom_constant<caf::atom("mappublish")>;
+
+/// The map actor as it is spawned: its interface and its own timer.
+using map_impl = map_actor::extend<caf::reacts_to<publish_atom>>;
+
 struct MapState {
-  explicit MapState(const MapActorConfig& c) : config(c), map(c.map) {}
   MapActorConfig config;
-  map::OccupancyMap map;
+  std::optional<map::OccupancyMap> map;
   std::uint64_t published_version = 0;
-  std::vector<caf::actor> subscribers;
+  std::vector<frame_sink_actor> subscribers;
   std::size_t refused_clouds = 0;
 };
 
 std::chrono::milliseconds period(double s) { return std::chrono::milliseconds(static_cast<long>(s * 1000.0)); }
 
-}  // namespace
+/// What changed since the last publication, to every subscriber (encoded once).
+void publish(map_impl::stateful_pointer<MapState> self) {
+  auto& s = self->state;
+  if (s.map->version() == s.published_version || s.subscribers.empty()) return;
+  const auto delta = s.map->changes_since(s.published_version);
+  const WireFrame frame{delta.snapshot_required
+                            ? protocol::encode_snapshot(s.map->version(), s.map->grid().resolution_m, s.map->occupied_voxels())
+                            : protocol::encode_delta(delta, s.map->grid().resolution_m)};
+  for (const auto& sub : s.subscribers) self->send(sub, broadcast_atom::value, frame);
+  s.published_version = s.map->version();
+}
 
-caf::behavior map_actor(caf::event_based_actor* self, MapActorConfig config) {
-  auto state = std::make_shared<MapState>(config);
-  self->delayed_send(self, period(config.publish_period_s), tick_atom::value);
-  // What changed since the last publication, to every subscriber (encoded once).
-  auto publish = [=] {
-    auto& s = *state;
-    if (s.map.version() == s.published_version || s.subscribers.empty()) return;
-    const auto delta = s.map.changes_since(s.published_version);
-    const protocol::Frame frame =
-        delta.snapshot_required
-            ? protocol::encode_snapshot(s.map.version(), s.map.grid().resolution_m, s.map.occupied_voxels())
-            : protocol::encode_delta(delta, s.map.grid().resolution_m);
-    for (const auto& sub : s.subscribers) self->send(sub, frame_atom::value, frame);
-    s.published_version = s.map.version();
-  };
+map_impl::behavior_type map_impl_fn(map_impl::stateful_pointer<MapState> self, MapActorConfig config) {
+  self->state.config = config;
+  self->state.map.emplace(config.map);
+  self->delayed_send(self, period(config.publish_period_s), publish_atom::value);
   return {
-      [=](cloud_atom, const Cloud& cloud, const Eigen::Isometry3d& T_I_B) {
+      [self](cloud_atom, const Cloud& cloud, const Eigen::Isometry3d& T_I_B) {
         if (!cloud) return;
-        const auto report = state->map.insert_cloud(*cloud, T_I_B);
+        const auto report = self->state.map->insert_cloud(*cloud, T_I_B);
         if (!report.ok()) {
-          ++state->refused_clouds;
+          ++self->state.refused_clouds;
           log::warn("map", "refused a cloud: " + report.error);
         }
       },
-      [=](window_atom, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, bool unknown_free) -> Field {
+      [self](window_atom, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, bool unknown_free) -> Field {
         return std::make_shared<const map::DistanceField>(map::DistanceField::build(
-            state->map, lo, hi, unknown_free ? map::DistanceField::Unknown::kFree : map::DistanceField::Unknown::kOccupied));
+            *self->state.map, lo, hi, unknown_free ? map::DistanceField::Unknown::kFree : map::DistanceField::Unknown::kOccupied));
       },
-      [=](voxels_atom, const Eigen::Vector3d& center, double radius) -> Voxels {
-        return std::make_shared<const std::vector<Eigen::Vector3d>>(state->map.occupied_within(center, radius));
+      [self](voxels_atom, const Eigen::Vector3d& center, double radius) -> Voxels {
+        return std::make_shared<const std::vector<Eigen::Vector3d>>(self->state.map->occupied_within(center, radius));
       },
-      [=](subscribe_atom, const caf::actor& subscriber) { state->subscribers.push_back(subscriber); },
-      [=](snapshot_atom) -> protocol::Frame {
+      [self](subscribe_atom, const frame_sink_actor& subscriber) { self->state.subscribers.push_back(subscriber); },
+      [self](snapshot_atom) -> WireFrame {
         // Publish first: the snapshot is then at the published version, so the next delta
         // starts exactly where it ends (a snapshot between publications left the next delta
         // overlapping it: 88->90 after a snapshot at 89).
-        publish();
-        return protocol::encode_snapshot(state->map.version(), state->map.grid().resolution_m, state->map.occupied_voxels());
+        publish(self);
+        const auto& m = *self->state.map;
+        return {protocol::encode_snapshot(m.version(), m.grid().resolution_m, m.occupied_voxels())};
       },
-      [=](tick_atom) {
-        publish();
-        self->delayed_send(self, period(state->config.publish_period_s), tick_atom::value);
+      [self](publish_atom) {
+        publish(self);
+        self->delayed_send(self, period(self->state.config.publish_period_s), publish_atom::value);
       },
   };
 }
+
+}  // namespace
+
+map_actor spawn_map(caf::actor_system& system, MapActorConfig config) { return system.spawn(map_impl_fn, std::move(config)); }
 
 }  // namespace flockxr::actors

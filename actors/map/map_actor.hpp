@@ -1,7 +1,9 @@
 #pragma once
 
-#include "common/messages.hpp"
 #include "map/core/map_config.hpp"
+#include "map/map_interface.hpp"
+
+#include <caf/fwd.hpp>
 
 namespace flockxr::actors {
 
@@ -11,10 +13,11 @@ struct MapActorConfig {
   double publish_period_s = 0.2;
 };
 
-/// The map actor: the team's fused OccupancyMap. Inserts every drone's clouds, answers the
-/// planner's distance-field windows and the team's neighbourhood queries, and publishes
+/// Spawns the map actor: the team's fused OccupancyMap. Inserts every drone's clouds, answers
+/// the planner's distance-field windows and the team's neighbourhood queries, and publishes
 /// versioned deltas (never the whole map, unless a subscriber fell too far behind) to its
-/// subscribers; a snapshot frame on request for a member that joins.
-caf::behavior map_actor(caf::event_based_actor* self, MapActorConfig config);
+/// subscribers as (broadcast, WireFrame), every publish_period_s; a snapshot frame on request
+/// for a member that joins.
+map_actor spawn_map(caf::actor_system& system, MapActorConfig config);
 
 }  // namespace flockxr::actors

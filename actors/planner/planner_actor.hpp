@@ -1,12 +1,15 @@
 #pragma once
 
-#include "common/messages.hpp"
+#include "map/map_interface.hpp"
 #include "planner/core/planner_config.hpp"
+#include "planner/planner_interface.hpp"
+
+#include <caf/fwd.hpp>
 
 namespace flockxr::actors {
 
-/// The planner actor: answers (plan, PlanRequest) with a Plan, after asking the map actor for
-/// the distance field of the request's search window. Stateless between plans.
-caf::behavior planner_actor(caf::event_based_actor* self, planner::PlannerConfig config, caf::actor map);
+/// Spawns the planner actor: it answers (plan, PlanRequest) with a Plan, after asking `map`
+/// for the distance field of the request's search window. Stateless between plans.
+planner_actor spawn_planner(caf::actor_system& system, planner::PlannerConfig config, map_actor map);
 
 }  // namespace flockxr::actors

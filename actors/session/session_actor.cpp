@@ -27,7 +27,7 @@ struct Member {
 
 struct SessionState {
   SessionConfig config;
-  caf::actor team;
+  team_actor team;
   session::ControlLease lease;
   std::map<session::MemberId, Member> members;
   session::MemberId next_id = 1;
@@ -40,7 +40,7 @@ struct SessionState {
   /// The deadline [s] the earliest pending lease timer was armed for; none: no timer pending.
   std::optional<double> lease_timer_at_s;
 
-  SessionState(SessionConfig c, caf::actor t)
+  SessionState(SessionConfig c, team_actor t)
       : config(std::move(c)), team(std::move(t)), lease(config.lease_stale_after_s, config.takeover_timeout_s) {}
 };
 
@@ -100,7 +100,7 @@ void arm_lease_timer(caf::event_based_actor* self, SessionState& s) {
 void lease_changed(caf::event_based_actor* self, SessionState& s, const session::LeaseStatus& before) {
   const auto after = s.lease.status();
   if (after.holder != before.holder || after.epoch != before.epoch || after.takeover_requester != before.takeover_requester) {
-    if (before.holder && after.holder != before.holder) self->send(s.team, marker_atom::value, std::optional<team::Marker>{});
+    if (before.holder && after.holder != before.holder) self->send(s.team, hold_atom::value);
     broadcast_status(self, s);
   }
   arm_lease_timer(self, s);
@@ -196,7 +196,7 @@ void arm_observer_snapshot(caf::event_based_actor* self, const SessionState& s) 
 
 }  // namespace
 
-caf::behavior session_actor(caf::event_based_actor* self, SessionConfig config, caf::actor team, caf::actor map) {
+caf::behavior session_actor(caf::event_based_actor* self, SessionConfig config, team_actor team, map_actor map) {
   auto state = std::make_shared<SessionState>(std::move(config), std::move(team));
   state->start = self->clock().now();
   if (state->config.goal) state->goal = protocol::encode_final_goal({0, *state->config.goal});
@@ -227,11 +227,11 @@ caf::behavior session_actor(caf::event_based_actor* self, SessionConfig config, 
         members_changed(self, s);
         // The map sends its deltas and this answer in order: deltas before it are in the snapshot.
         if (map)
-          self->request(map, caf::infinite, snapshot_atom::value).then([=](const protocol::Frame& snapshot) {
+          self->request(map, caf::infinite, snapshot_atom::value).then([=](const WireFrame& snapshot) {
             const auto joined = state->members.find(id);
             if (joined == state->members.end()) return;
             joined->second.awaiting_snapshot = false;
-            self->send(member, frame_atom::value, snapshot);
+            self->send(member, frame_atom::value, snapshot.bytes);
           });
         broadcast_status(self, s);
         return id;
@@ -269,14 +269,14 @@ caf::behavior session_actor(caf::event_based_actor* self, SessionConfig config, 
       [=](target_atom, session::MemberId id, const protocol::UserTarget& m) {
         auto refusal = refuse_command(self, *state, id, m.epoch, m.position, "user_target");
         if (refusal.empty())
-          self->send(state->team, marker_atom::value, std::optional<team::Marker>{team::Marker{m.position, m.velocity}});
+          self->send(state->team, marker_atom::value, team::Marker{m.position, m.velocity});
         observe_command(*state, id, m, std::move(refusal));
       },
       [=](goal_atom, session::MemberId id, const protocol::FinalGoal& m) {
         auto refusal = refuse_command(self, *state, id, m.epoch, m.position, "final_goal");
         observe_command(*state, id, m, refusal);
         if (!refusal.empty()) return;
-        self->send(state->team, final_atom::value, m.position);
+        self->send(state->team, goal_atom::value, m.position);
         state->goal = protocol::encode_final_goal(m);
         broadcast(self, *state, state->goal);
       },
@@ -297,8 +297,8 @@ caf::behavior session_actor(caf::event_based_actor* self, SessionConfig config, 
           if (m.role == session::Role::kAdmin) send_error(self, m.handle, protocol::ErrorCode::kInternal, text);
       },
       [=](observer_snapshot_atom) {
-        self->request(map, caf::infinite, snapshot_atom::value).then([=](const protocol::Frame& snapshot) {
-          state->config.observer->map_snapshot(snapshot);
+        self->request(map, caf::infinite, snapshot_atom::value).then([=](const WireFrame& snapshot) {
+          state->config.observer->map_snapshot(snapshot.bytes);
         });
         arm_observer_snapshot(self, *state);
       },
@@ -317,7 +317,7 @@ caf::behavior session_actor(caf::event_based_actor* self, SessionConfig config, 
         state->members_scheduled = false;
         if (state->members_dirty) broadcast_members(self, *state);
       },
-      [=](frame_atom, const protocol::Frame& frame) { broadcast(self, *state, frame); },
+      [=](broadcast_atom, const WireFrame& frame) { broadcast(self, *state, frame.bytes); },
       [=](lease_due_atom, double at) {
         auto& s = *state;
         if (s.lease_timer_at_s == at) s.lease_timer_at_s.reset();

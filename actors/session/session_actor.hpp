@@ -1,6 +1,8 @@
 #pragma once
 
 #include "common/messages.hpp"
+#include "map/map_interface.hpp"
+#include "team/team_interface.hpp"
 #include "session/core/control_lease.hpp"
 #include "session/session_observer.hpp"
 
@@ -50,15 +52,14 @@ struct SessionConfig {
 /// browsers' commands and the team. Display names are cleaned and made unique within the
 /// session (the member id stays the identity). Every refusal reaches the member as an Error frame with
 /// its reason; every change of control reaches every member as a ControlStatus frame.
-/// `team` receives (marker, optional<Marker>) and (final, goal): no marker means hold.
+/// `team` receives (marker, Marker), (hold) when the holder is gone, and (goal, G).
 /// `map` (may be invalid) gives each new member a snapshot of the map; the session forwards
-/// every (frame, Frame) it receives (team state, plans, map deltas, drone reports) to all
+/// every (broadcast, WireFrame) it receives (team state, plans, map deltas, drone reports) to all
 /// members. A drone_action is carried out for admins only (config.drone_action); operators
 /// and spectators are refused with Unauthorized. (notice, text) tells the admins (an Error
 /// frame, kInternal) of a fault that leaves the session running, such as a recording that
 /// stopped.
-caf::behavior session_actor(caf::event_based_actor* self, SessionConfig config, caf::actor team,
-                            caf::actor map);
+caf::behavior session_actor(caf::event_based_actor* self, SessionConfig config, team_actor team, map_actor map);
 
 }  // namespace flockxr::actors
 

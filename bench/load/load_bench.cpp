@@ -12,6 +12,7 @@
 // random), and a row is printed for each phase: a comparison that the machine's drifting load
 // touches alike; the tap's broadcast() on the session's thread is timed too.
 #include "../measure.hpp"
+#include "common/message_types.hpp"
 #include "embedded/embedded_session.hpp"
 #include "embedded/recording_tap.hpp"
 #include "mcap/reader.hpp"
@@ -167,7 +168,7 @@ int main(int argc, char** argv) {
     sc.drones.push_back(std::move(spawn));
   }
 
-  caf::actor_system_config cfg;
+  actors::ActorSystemConfig cfg;
   cfg.set("scheduler.policy", caf::atom("sharing"));  // wakes workers at once: no polling sleeps on the hops
   caf::actor_system system{cfg};
   actors::SessionConfig session;

@@ -1,10 +1,11 @@
 #include "dds/dds_link.hpp"
 
 #include "common/log/log.hpp"
-#include "common/messages.hpp"
 #include "dds/profile.hpp"
 #include "dds/px4_wire.hpp"
 #include "dds/wire.hpp"
+
+#include <caf/send.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -56,7 +57,7 @@ DdsLink::DdsLink(const DdsLinkConfig& config, Entity participant)
 
 DdsLink::~DdsLink() { stop(); }
 
-std::string DdsLink::add_drone(const sim::DroneSpawn& spawn, const std::function<caf::actor(CommandSink)>& spawn_actor) {
+std::string DdsLink::add_drone(const sim::DroneSpawn& spawn, const std::function<actors::remote_drone_actor(CommandSink)>& spawn_actor) {
   if (thread_.joinable()) return "the DDS link is already running";
   const std::string& id = spawn.id;
   const auto& link = spawn.dds;

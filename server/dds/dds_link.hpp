@@ -4,9 +4,8 @@
 #include "dds/link_sample.hpp"
 #include "dds/participant.hpp"
 #include "dds/sample_tap.hpp"
+#include "drone/remote_drone_interface.hpp"
 #include "sim/scenario/scenario.hpp"
-
-#include <caf/all.hpp>
 
 #include <array>
 #include <atomic>
@@ -59,7 +58,7 @@ class DdsLink {
 
   /// Adds the `link: dds` drone `drone` before start(): `spawn` gets the drone's command sink
   /// and returns the actor that receives its samples. Returns an error ("" on success).
-  std::string add_drone(const sim::DroneSpawn& drone, const std::function<caf::actor(CommandSink)>& spawn);
+  std::string add_drone(const sim::DroneSpawn& drone, const std::function<actors::remote_drone_actor(CommandSink)>& spawn);
 
   /// Where PX4's answers and state changes go (before start()).
   void on_px4_report(Px4ReportSink sink) { px4_reports_ = std::move(sink); }
@@ -109,7 +108,7 @@ class DdsLink {
   struct Drone {
     std::string id;
     sim::DdsDroneLink link;
-    caf::actor actor;
+    actors::remote_drone_actor actor;
     dds_entity_t odom = 0, cloud = 0, cmd = 0;
     dds_entity_t px4_heartbeat = 0, px4_command = 0, px4_ack = 0, px4_status = 0;  ///< px4 only
     /// The readers and writers as the tap names their samples (same order as the handles).

@@ -9,23 +9,24 @@
 
 namespace flockxr::server {
 
-std::vector<caf::actor> EmbeddedSession::all() const {
-  std::vector<caf::actor> out{session, team, map, planner};
-  out.insert(out.end(), drones.begin(), drones.end());
+std::vector<caf::actor_addr> EmbeddedSession::all() const {
+  std::vector<caf::actor_addr> out{session.address(), team.address(), map.address(), planner.address()};
+  for (const auto& d : drones) out.push_back(d.address());
   return out;
 }
 
 EmbeddedSession spawn_embedded_session(caf::actor_system& system, const sim::Scenario& sc,
                                        actors::SessionConfig session_config, const RemoteDroneSpawner& remote) {
   EmbeddedSession s;
-  s.map = system.spawn(actors::map_actor, actors::MapActorConfig{sc.map, 0.2});
-  s.planner = system.spawn(actors::planner_actor, sc.planner, s.map);
+  s.map = actors::spawn_map(system, actors::MapActorConfig{sc.map, 0.2});
+  s.planner = actors::spawn_planner(system, sc.planner, s.map);
 
-  s.team = system.spawn(actors::team_actor, sim::round_config(sc), s.planner, s.map);
+  s.team = actors::spawn_team(system, sim::round_config(sc), s.planner, s.map);
   if (!session_config.goal) session_config.goal = sc.goal;
   s.session = system.spawn(actors::session_actor, std::move(session_config), s.team, s.map);
-  caf::anon_send(s.team, actors::subscribe_atom::value, s.session);
-  caf::anon_send(s.map, actors::subscribe_atom::value, s.session);
+  const auto sink = caf::actor_cast<actors::frame_sink_actor>(s.session);
+  caf::anon_send(s.team, actors::subscribe_atom::value, sink);
+  caf::anon_send(s.map, actors::subscribe_atom::value, sink);
 
   const auto world = std::make_shared<const sim::World>(sc.world);
   for (std::size_t i = 0; i < sc.drones.size(); ++i) {
@@ -44,7 +45,7 @@ EmbeddedSession spawn_embedded_session(caf::actor_system& system, const sim::Sce
     d.rate_hz = sc.loop.control_rate_hz;
     d.world = world;
     d.seed = static_cast<unsigned>(i + 1);
-    s.drones.push_back(system.spawn(actors::sim_drone_actor, d, s.team, s.map));
+    s.drones.push_back(actors::spawn_sim_drone(system, d, s.team, s.map));
   }
   return s;
 }

@@ -1,6 +1,10 @@
 #pragma once
 
+#include "drone/drone_interface.hpp"
+#include "map/map_interface.hpp"
+#include "planner/planner_interface.hpp"
 #include "session/session_actor.hpp"
+#include "team/team_interface.hpp"
 #include "sim/scenario/scenario.hpp"
 
 #include <caf/all.hpp>
@@ -13,20 +17,20 @@ namespace flockxr::server {
 /// The actors of one session whose drones are simulated in-process.
 struct EmbeddedSession {
   caf::actor session;
-  caf::actor team;
-  caf::actor map;
-  caf::actor planner;
-  std::vector<caf::actor> drones;
+  actors::team_actor team;
+  actors::map_actor map;
+  actors::planner_actor planner;
+  std::vector<actors::drone_actor> drones;
 
   /// Every actor of the session (to stop them all).
-  std::vector<caf::actor> all() const;
+  std::vector<caf::actor_addr> all() const;
 };
 
 /// Makes the actor of a drone that does not fly in-process (`link: dds`): called with its
 /// slot in the team, its spawn, the team and the map; returns the actor (or an invalid one
 /// when it cannot, and the drone stays lost).
-using RemoteDroneSpawner =
-    std::function<caf::actor(std::size_t index, const sim::DroneSpawn& spawn, caf::actor team, caf::actor map)>;
+using RemoteDroneSpawner = std::function<actors::drone_actor(std::size_t index, const sim::DroneSpawn& spawn,
+                                                             actors::team_actor team, actors::map_actor map)>;
 
 /// Spawns the map, planner, team, session and one simulated drone per `link: sim` spawn of
 /// `scenario` (their sensors see the scenario's world and feed the map) and wires them

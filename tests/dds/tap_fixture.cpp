@@ -1,6 +1,6 @@
 #include "tap_fixture.hpp"
 
-#include "common/messages.hpp"
+#include "drone/remote_drone_interface.hpp"
 #include "dds/cdr.hpp"
 #include "dds/px4_wire.hpp"
 #include "dds/wire.hpp"
@@ -17,9 +17,13 @@ namespace {
 using namespace std::chrono_literals;
 
 /// Stands in for a drone actor: the link's samples are dropped.
-caf::behavior drop_all(caf::event_based_actor* self) {
-  self->set_default_handler(caf::drop);
-  return {[](actors::lost_atom) {}};
+actors::remote_drone_actor::behavior_type drop_all() {
+  return {
+      [](actors::odom_atom, const sim::DroneState&, double) {},
+      [](actors::cloud_atom, const actors::Cloud&, const Eigen::Isometry3d&) {},
+      [](actors::lost_atom) {},
+      [](actors::command_atom, const sim::DroneCommand&) {},
+  };
 }
 
 sim::DroneSpawn spawn(const std::string& id, sim::LinkProfile profile) {

@@ -16,6 +16,7 @@
 //                   /drone1/fmu/in/vehicle_command       arm: command 400, param1 1
 
 #include "common/core/result.hpp"
+#include "common/message_types.hpp"
 #include "dds/dds_link.hpp"
 
 #include <Eigen/Core>
@@ -73,9 +74,9 @@ class TapFixture {
   /// Writes `sample` on `writer` and keeps its serialize_cdr bytes in sent_[topic].
   Result<void> send(dds_entity_t writer, const std::string& topic, const dds_topic_descriptor_t& type, const void* sample);
 
-  caf::actor_system_config caf_config_;
+  actors::ActorSystemConfig caf_config_;
   std::unique_ptr<caf::actor_system> system_;
-  std::vector<caf::actor> actors_;
+  std::vector<actors::remote_drone_actor> actors_;
   std::vector<CommandSink> sinks_;
   std::unique_ptr<DdsLink> link_;
   mutable std::mutex mutex_;

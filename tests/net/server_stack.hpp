@@ -2,6 +2,7 @@
 // The embedded paper session behind the WebSocket server on a free port of 127.0.0.1, for the
 // tests over real sockets; stopped and joined at the end of the test.
 
+#include "common/message_types.hpp"
 #include "embedded/embedded_session.hpp"
 #include "net/ws_server.hpp"
 #include "sim/scenario/scenario.hpp"
@@ -14,7 +15,7 @@
 namespace flockxr::test {
 
 struct ServerStack {
-  caf::actor_system_config cfg;
+  actors::ActorSystemConfig cfg;
   caf::actor_system system{cfg};
   server::EmbeddedSession actors;
   std::unique_ptr<server::WsServer> web;

@@ -1,6 +1,7 @@
 // Actor-level tests of the map and team actors on CAF's deterministic test coordinator:
 // timers fire only when the test triggers them.
 #define CAF_SUITE core_actors
+#include "common/message_types.hpp"
 #include "map/map_actor.hpp"
 #include "planner/planner_actor.hpp"
 #include "team/team_actor.hpp"
@@ -28,18 +29,23 @@ struct Frames {
   std::vector<const fb::Envelope*> of(fb::Message type) const { return test::envelopes_of(all, type); }
 };
 
-caf::behavior frame_sink(caf::event_based_actor*, std::shared_ptr<Frames> frames) {
-  return {[=](frame_atom, const protocol::Frame& f) { frames->all.push_back(f); }};
+frame_sink_actor::behavior_type frame_sink(std::shared_ptr<Frames> frames) {
+  return {[=](broadcast_atom, const WireFrame& f) { frames->all.push_back(f.bytes); }};
 }
 
 /// A planner that answers every request with "no plan" (the team keeps its reference).
-caf::behavior no_planner(caf::event_based_actor*) {
+planner_actor::behavior_type no_planner() {
   return {[](plan_atom, const planner::PlanRequest&) -> Plan { return std::make_shared<planner::PlanResult>(); }};
 }
 
-struct fixture : test_coordinator_fixture<> {
+/// A drone that keeps the commands the team sends it.
+drone_actor::behavior_type command_recorder(std::shared_ptr<std::vector<sim::DroneCommand>> commands) {
+  return {[=](command_atom, const sim::DroneCommand& c) { commands->push_back(c); }};
+}
+
+struct fixture : test_coordinator_fixture<ActorSystemConfig> {
   std::shared_ptr<Frames> frames = std::make_shared<Frames>();
-  caf::actor sink = sys.spawn(frame_sink, frames);
+  frame_sink_actor sink = sys.spawn(frame_sink, frames);
 };
 
 Cloud wall_cloud() {
@@ -54,7 +60,7 @@ Cloud wall_cloud() {
 CAF_TEST_FIXTURE_SCOPE(core_actor_tests, fixture)
 
 CAF_TEST(the map publishes a delta of what changed once per period to its subscribers) {
-  auto map = sys.spawn(map_actor, MapActorConfig{{}, 0.2});
+  auto map = spawn_map(sys, MapActorConfig{{}, 0.2});
   sched.run();
   self->send(map, subscribe_atom::value, sink);
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
@@ -77,7 +83,7 @@ CAF_TEST(the map publishes a delta of what changed once per period to its subscr
 }
 
 CAF_TEST(a snapshot between publications publishes first so that the next delta starts at its version) {
-  auto map = sys.spawn(map_actor, MapActorConfig{{}, 0.2});
+  auto map = spawn_map(sys, MapActorConfig{{}, 0.2});
   sched.run();
   self->send(map, subscribe_atom::value, sink);
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
@@ -94,8 +100,8 @@ CAF_TEST(a snapshot between publications publishes first so that the next delta 
   self->send(map, snapshot_atom::value);
   sched.run();
   std::uint64_t snapshot_version = 0;
-  self->receive([&](const protocol::Frame& f) {
-    snapshot_version = fb::GetEnvelope(f->data())->message_as_OccupancySnapshot()->version();
+  self->receive([&](const WireFrame& f) {
+    snapshot_version = fb::GetEnvelope(f.bytes->data())->message_as_OccupancySnapshot()->version();
   });
   const auto deltas = frames->of(fb::Message::OccupancyDelta);
   CAF_REQUIRE_EQUAL(deltas.size(), 2u);
@@ -116,16 +122,16 @@ CAF_TEST(a snapshot between publications publishes first so that the next delta 
 
 CAF_TEST(the team steps as soon as every drone reported and turns a user_target into a pull and commands) {
   auto planner = sys.spawn(no_planner);
-  auto map = sys.spawn(map_actor, MapActorConfig{{}, 0.2});
+  auto map = spawn_map(sys, MapActorConfig{{}, 0.2});
   TeamActorConfig config;
   config.drones = 2;
-  auto team = sys.spawn(team_actor, config, planner, map);
+  auto team = spawn_team(sys, config, planner, map);
   sched.run();
   self->send(team, subscribe_atom::value, sink);
   sim::DroneState a, b;
   a.p = Eigen::Vector3d(0.75, 0, 1);
   b.p = Eigen::Vector3d(-0.75, 0, 1);
-  self->send(team, marker_atom::value, std::optional<team::Marker>{team::Marker{Eigen::Vector3d(0, 2, 1), Eigen::Vector3d::Zero()}});
+  self->send(team, marker_atom::value, team::Marker{Eigen::Vector3d(0, 2, 1), Eigen::Vector3d::Zero()});
   self->send(team, odom_atom::value, std::size_t{0}, a, 0.0);
   CAF_CHECK(frames->of(fb::Message::TeamState).empty());
   self->send(team, odom_atom::value, std::size_t{1}, b, 0.0);
@@ -143,17 +149,17 @@ CAF_TEST(the team steps as soon as every drone reported and turns a user_target 
     self->receive([&](command_atom, const sim::DroneCommand&) { ++commands; }, [](caf::message&) {});
   }
   CAF_CHECK_GREATER_OR_EQUAL(commands, 2u);
-  for (auto& a_ : {team, map, planner}) anon_send_exit(a_, caf::exit_reason::user_shutdown);
+  for (const auto& a_ : {team.address(), map.address(), planner.address()}) anon_send_exit(a_, caf::exit_reason::user_shutdown);
   sched.run();
 }
 
 CAF_TEST(a drone its link reports lost leaves the team at once and is shown lost while the others are commanded) {
   auto planner = sys.spawn(no_planner);
-  auto map = sys.spawn(map_actor, MapActorConfig{{}, 0.2});
+  auto map = spawn_map(sys, MapActorConfig{{}, 0.2});
   TeamActorConfig config;
   config.drones = 3;
   config.drone_ids = {"a", "b", "c"};
-  auto team = sys.spawn(team_actor, config, planner, map);
+  auto team = spawn_team(sys, config, planner, map);
   sched.run();
   self->send(team, subscribe_atom::value, sink);
   sim::DroneState d;
@@ -178,16 +184,16 @@ CAF_TEST(a drone its link reports lost leaves the team at once and is shown lost
   CAF_CHECK(!t->drones()->Get(0)->lost());
   CAF_CHECK_EQUAL(t->commanded()->size(), 2u);
   CAF_CHECK_EQUAL(t->barycenter()->x(), 1.0);  // (0 + 2) / 2: the lost drone's last position is out
-  for (auto& a : {team, map, planner}) anon_send_exit(a, caf::exit_reason::user_shutdown);
+  for (const auto& a : {team.address(), map.address(), planner.address()}) anon_send_exit(a, caf::exit_reason::user_shutdown);
   sched.run();
 }
 
 CAF_TEST(the planner asks the map for its window and answers with a plan around the wall) {
-  auto map = sys.spawn(map_actor, MapActorConfig{{}, 0.2});
+  auto map = spawn_map(sys, MapActorConfig{{}, 0.2});
   planner::PlannerConfig config;
   config.z_min_m = 0.8;  // the band the one cloud observed
   config.z_max_m = 1.4;
-  auto planner = sys.spawn(planner_actor, config, map);
+  auto planner = spawn_planner(sys, config, map);
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.translate(Eigen::Vector3d(0.1, 0.1, 1.1));
   self->send(map, cloud_atom::value, wall_cloud(), T);
@@ -211,16 +217,16 @@ CAF_TEST(the planner asks the map for its window and answers with a plan around 
   sched.run();
   self->receive([&](const Plan& p) { CAF_CHECK(!p->reason.empty()); },
                 caf::after(std::chrono::seconds(0)) >> [] { CAF_FAIL("no answer to a bad request"); });
-  for (auto& a : {planner, map}) anon_send_exit(a, caf::exit_reason::user_shutdown);
+  for (const auto& a : {planner.address(), map.address()}) anon_send_exit(a, caf::exit_reason::user_shutdown);
   sched.run();
 }
 
 CAF_TEST(released control holds the team where it is: the migration point comes to rest and the commands stop) {
   auto planner = sys.spawn(no_planner);
-  auto map = sys.spawn(map_actor, MapActorConfig{{}, 0.2});
+  auto map = spawn_map(sys, MapActorConfig{{}, 0.2});
   TeamActorConfig config;
   config.drones = 2;
-  auto team = sys.spawn(team_actor, config, planner, map);
+  auto team = spawn_team(sys, config, planner, map);
   sched.run();
   self->send(team, subscribe_atom::value, sink);
   std::vector<sim::DroneState> drones(2);
@@ -250,14 +256,13 @@ CAF_TEST(released control holds the team where it is: the migration point comes 
   // GIVEN an operator dragging the marker 1.5 m ahead of the team toward +y for 300 rounds
   for (int k = 0; k < 300; ++k) {
     const Eigen::Vector3d p_bar = 0.5 * (drones[0].p + drones[1].p);
-    self->send(team, marker_atom::value,
-               std::optional<team::Marker>{team::Marker{p_bar + Eigen::Vector3d(0, 1.5, 0), Eigen::Vector3d::Zero()}});
+    self->send(team, marker_atom::value, team::Marker{p_bar + Eigen::Vector3d(0, 1.5, 0), Eigen::Vector3d::Zero()});
     round();
   }
   const Eigen::Vector3d pulled = migration_point();
   CAF_REQUIRE_GREATER(pulled.y(), 0.3);
-  // WHEN the lease is freed (the session sends an empty marker)
-  self->send(team, marker_atom::value, std::optional<team::Marker>{});
+  // WHEN the lease is freed (the session tells the team to hold)
+  self->send(team, hold_atom::value);
   for (int k = 0; k < 600; ++k) round();
   // THEN the migration point came to rest within its braking distance of where it was let go
   // (v^2 / 2a <= 0.5 m at the default 1 m/s and 1 m/s^2) and never sprang back ...
@@ -269,7 +274,59 @@ CAF_TEST(released control holds the team where it is: the migration point comes 
   for (int k = 0; k < 50; ++k) round();
   CAF_CHECK_LESS((migration_point() - rested).norm(), 1e-9);
   for (std::size_t i = 0; i < drones.size(); ++i) CAF_CHECK_LESS((drones[i].p - before[i].p).norm(), 0.02);
-  for (auto& a_ : {team, map, planner}) anon_send_exit(a_, caf::exit_reason::user_shutdown);
+  for (const auto& a_ : {team.address(), map.address(), planner.address()}) anon_send_exit(a_, caf::exit_reason::user_shutdown);
+  sched.run();
+}
+
+CAF_TEST(the odometry of a drone reaches the team and the command of the round goes back to that drone) {
+  auto planner = sys.spawn(no_planner);
+  auto map = spawn_map(sys, MapActorConfig{{}, 0.2});
+  TeamActorConfig config;
+  config.drones = 1;
+  auto team = spawn_team(sys, config, planner, map);
+  auto commands = std::make_shared<std::vector<sim::DroneCommand>>();
+  drone_actor drone = sys.spawn(command_recorder, commands);
+  sched.run();
+  sim::DroneState state;
+  state.p = Eigen::Vector3d(0.5, 0, 1);
+  caf::send_as(drone, team, odom_atom::value, std::size_t{0}, state, 0.0);
+  expect((odom_atom, std::size_t, sim::DroneState, double), from(drone).to(team).with(odom_atom::value, std::size_t{0}, _, 0.0));
+  expect((command_atom, sim::DroneCommand), from(team).to(drone).with(command_atom::value, _));
+  CAF_REQUIRE_EQUAL(commands->size(), 1u);
+  CAF_CHECK(commands->front().p.allFinite());
+  CAF_CHECK(!commands->front().yaw_rad.has_value());  // the team law gives no heading
+  for (const auto& a : {team.address(), map.address(), planner.address(), drone.address()})
+    anon_send_exit(a, caf::exit_reason::user_shutdown);
+  sched.run();
+}
+
+CAF_TEST(a plan request of the team goes to the planner which asks the map for its window and answers the team) {
+  auto map = spawn_map(sys, MapActorConfig{{}, 0.2});
+  auto planner = spawn_planner(sys, planner::PlannerConfig{}, map);
+  TeamActorConfig config;
+  config.drones = 1;
+  auto team = spawn_team(sys, config, planner, map);
+  auto commands = std::make_shared<std::vector<sim::DroneCommand>>();
+  drone_actor drone = sys.spawn(command_recorder, commands);
+  sched.run();
+  self->send(team, subscribe_atom::value, sink);
+  self->send(team, goal_atom::value, Eigen::Vector3d(4, 0, 1));
+  sched.run();
+  sim::DroneState state;
+  state.p = Eigen::Vector3d(0, 0, 1);
+  caf::send_as(drone, team, odom_atom::value, std::size_t{0}, state, 0.0);
+  expect((odom_atom, std::size_t, sim::DroneState, double), from(drone).to(team).with(odom_atom::value, std::size_t{0}, _, 0.0));
+  expect((plan_atom, planner::PlanRequest), from(team).to(planner).with(plan_atom::value, _));
+  allow((voxels_atom, Eigen::Vector3d, double), from(team).to(map).with(voxels_atom::value, _, _));
+  expect((window_atom, Eigen::Vector3d, Eigen::Vector3d, bool), from(planner).to(map).with(window_atom::value, _, _, _));
+  expect((Field), from(map).to(planner).with(_));
+  allow((Voxels), from(map).to(team).with(_));  // the answer to the round's neighbourhood query
+  expect((Plan), from(planner).to(team).with(_));
+  sched.run();
+  // The plan reached the team: it published it to its subscriber.
+  CAF_CHECK_EQUAL(frames->of(fb::Message::PlanPath).size(), 1u);
+  for (const auto& a : {team.address(), map.address(), planner.address(), drone.address()})
+    anon_send_exit(a, caf::exit_reason::user_shutdown);
   sched.run();
 }
 

@@ -2,6 +2,7 @@
 // session as operator, takes control and holds the marker ahead of the team; the team must
 // move toward it while the map fills. Bounded in time; the actors are stopped at the end.
 #define CAF_SUITE embedded_session
+#include "common/message_types.hpp"
 #include "embedded/embedded_session.hpp"
 
 #include <caf/test/unit_test_impl.hpp>
@@ -52,7 +53,7 @@ caf::behavior observer(caf::event_based_actor*, std::shared_ptr<Observed> seen) 
 }  // namespace
 
 CAF_TEST(an operator drags the embedded team toward the goal) {
-  caf::actor_system_config cfg;
+  actors::ActorSystemConfig cfg;
   caf::actor_system system{cfg};
   const auto loaded = sim::load_scenario(FLOCKXR_SOURCE_DIR "/deploy/scenarios/paper.yaml");
   CAF_REQUIRE(loaded.scenario.has_value());

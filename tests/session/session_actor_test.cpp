@@ -1,5 +1,6 @@
 // Actor-level tests of the session on CAF's deterministic test coordinator.
 #define CAF_SUITE session_actor
+#include "common/message_types.hpp"
 #include "session/session_actor.hpp"
 
 #include "protocol/codec.hpp"
@@ -31,17 +32,37 @@ struct Inbox {
   std::vector<const fb::Envelope*> of(fb::Message type) const { return test::envelopes_of(frames, type); }
 };
 
+/// A member: keeps every frame the session sends it.
 caf::behavior recorder(caf::event_based_actor*, std::shared_ptr<Inbox> inbox) {
+  return {[=](frame_atom, const protocol::Frame& f) { inbox->frames.push_back(f); }};
+}
+
+/// The team: keeps every marker (none: hold) and goal the session sends it.
+team_actor::behavior_type team_recorder(std::shared_ptr<Inbox> inbox) {
   return {
-      [=](frame_atom, const protocol::Frame& f) { inbox->frames.push_back(f); },
-      [=](marker_atom, const std::optional<team::Marker>& m) { inbox->markers.push_back(m); },
-      [=](final_atom, const Eigen::Vector3d& g) { inbox->goals.push_back(g); },
+      [=](marker_atom, const team::Marker& m) { inbox->markers.emplace_back(m); },
+      [=](hold_atom) { inbox->markers.emplace_back(std::nullopt); },
+      [=](goal_atom, const Eigen::Vector3d& g) { inbox->goals.push_back(g); },
+      [](odom_atom, std::size_t, const sim::DroneState&, double) {},
+      [](lost_atom, std::size_t) {},
+      [](subscribe_atom, const frame_sink_actor&) {},
   };
 }
 
-struct fixture : test_coordinator_fixture<> {
+/// A map that answers every snapshot request with `snapshot` and nothing else.
+map_actor::behavior_type snapshot_map(protocol::Frame snapshot) {
+  return {
+      [](cloud_atom, const Cloud&, const Eigen::Isometry3d&) {},
+      [](window_atom, const Eigen::Vector3d&, const Eigen::Vector3d&, bool) { return Field{}; },
+      [](voxels_atom, const Eigen::Vector3d&, double) { return Voxels{}; },
+      [](subscribe_atom, const frame_sink_actor&) {},
+      [=](snapshot_atom) { return WireFrame{snapshot}; },
+  };
+}
+
+struct fixture : test_coordinator_fixture<ActorSystemConfig> {
   std::shared_ptr<Inbox> team_inbox = std::make_shared<Inbox>();
-  caf::actor team = sys.spawn(recorder, team_inbox);
+  team_actor team = sys.spawn(team_recorder, team_inbox);
   caf::actor session;
 
   /// Delivers every message and fires the timers due now; never moves the clock (the tests
@@ -67,7 +88,7 @@ struct fixture : test_coordinator_fixture<> {
     config.open_roles = {session::Role::kSpectator};
     config.status_period_s = 0.0;  // ticks are sent by the test
     config.geofence = std::make_pair(Eigen::Vector3d(-5, -5, 0), Eigen::Vector3d(10, 5, 3));
-    session = sys.spawn(session_actor, config, team, caf::actor{});
+    session = sys.spawn(session_actor, config, team, map_actor{});
     run();
   }
 
@@ -323,7 +344,7 @@ CAF_TEST(a joining member gets the current goal then the goals set later) {
   config.name = "lab";
   config.status_period_s = 0.0;
   config.goal = Eigen::Vector3d(5.5, -0.1, 1.0);
-  session = sys.spawn(session_actor, config, team, caf::actor{});
+  session = sys.spawn(session_actor, config, team, map_actor{});
   run();
   const auto a = join(session::Role::kOperator, "");
   auto goals = a.inbox->of(fb::Message::FinalGoal);
@@ -340,9 +361,7 @@ CAF_TEST(a joining member gets the current goal then the goals set later) {
 
 CAF_TEST(a new member gets the map snapshot before any delta and no delta the snapshot holds) {
   const auto snapshot = protocol::encode_snapshot(5, 0.2, {map::VoxelKey{1, 2, 3}});
-  auto fake_map = sys.spawn([=](caf::event_based_actor*) -> caf::behavior {
-    return {[=](snapshot_atom) -> protocol::Frame { return snapshot; }};
-  });
+  auto fake_map = sys.spawn(snapshot_map, snapshot);
   SessionConfig config;
   config.name = "lab";
   config.status_period_s = 0.0;
@@ -355,10 +374,10 @@ CAF_TEST(a new member gets the map snapshot before any delta and no delta the sn
   self->send(session, join_atom::value, member, hello);
   sched.run_once();  // the session handles the join and asks the map; the map has not answered
   map::MapDelta old_delta{4, 5, false, {map::VoxelKey{1, 2, 3}}, {}};
-  self->send(session, frame_atom::value, protocol::encode_delta(old_delta, 0.2));
+  self->send(session, broadcast_atom::value, WireFrame{protocol::encode_delta(old_delta, 0.2)});
   run();
   map::MapDelta new_delta{5, 6, false, {map::VoxelKey{4, 5, 6}}, {}};
-  self->send(session, frame_atom::value, protocol::encode_delta(new_delta, 0.2));
+  self->send(session, broadcast_atom::value, WireFrame{protocol::encode_delta(new_delta, 0.2)});
   run();
   std::vector<fb::Message> map_frames;
   for (const auto& f : inbox->frames) {
@@ -376,7 +395,7 @@ CAF_TEST(a session with tokens refuses a role without one unless it is listed op
   config.name = "lab";
   config.status_period_s = 0.0;
   config.tokens[session::Role::kOperator] = "op-secret";  // the admin token forgotten
-  session = sys.spawn(session_actor, config, team, caf::actor{});
+  session = sys.spawn(session_actor, config, team, map_actor{});
   run();
   const auto admin = join(session::Role::kAdmin, "");
   CAF_CHECK_EQUAL(admin.id, 0u);
@@ -390,7 +409,7 @@ CAF_TEST(a session with tokens refuses a role without one unless it is listed op
   CAF_CHECK_NOT_EQUAL(join(session::Role::kOperator, "op-secret").id, 0u);
 
   config.open_roles = {session::Role::kSpectator};
-  session = sys.spawn(session_actor, config, team, caf::actor{});
+  session = sys.spawn(session_actor, config, team, map_actor{});
   run();
   CAF_CHECK_NOT_EQUAL(join(session::Role::kSpectator, "").id, 0u);
   CAF_CHECK_EQUAL(join(session::Role::kAdmin, "").id, 0u);
@@ -428,7 +447,7 @@ CAF_TEST(only an admin may ask a drone autopilot for an action and operators and
     asked->push_back(a);
     return a.drone_id == "drone0" ? std::string() : "no drone '" + a.drone_id + "'";
   };
-  session = sys.spawn(session_actor, config, team, caf::actor{});
+  session = sys.spawn(session_actor, config, team, map_actor{});
   run();
   const auto op = join(session::Role::kOperator, "op-secret");
   const auto spectator = join(session::Role::kSpectator, "");
@@ -470,7 +489,7 @@ CAF_TEST(an observer sees every broadcast and every command with who sent it and
   config.name = "lab";
   config.status_period_s = 0.0;
   config.observer = seen;
-  session = sys.spawn(session_actor, config, team, caf::actor{});
+  session = sys.spawn(session_actor, config, team, map_actor{});
   run();
   const auto a = join(session::Role::kOperator, "", "ada");
   const auto b = join(session::Role::kSpectator, "", "bob");

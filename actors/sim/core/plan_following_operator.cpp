@@ -65,8 +65,10 @@ Eigen::Vector3d PlanFollowingOperator::lead_target(const Eigen::Vector3d& p_bar)
       break;
     }
   const auto route = field->route_from(team, config_.lead.ahead_m);
-  // The farthest point the team sees in a straight line with the clearance it has.
-  const double clear = std::min(field->min_clearance_m(), grid_->clearance_at(team)) - 1e-9;
+  // The farthest point the team sees in a straight line keeping the planner's clearance (or
+  // the clearance it has, when less): a sight line held to the roomy route's clearance stops at
+  // its first bend, a marker too close to pull a team off its plan.
+  const double clear = std::min(config_.route_clearance_m, grid_->clearance_at(team)) - 1e-9;
   for (std::size_t i = route.size(); i-- > 1;)
     if (grid_->segment_clear(team, route[i], clear)) return Eigen::Vector3d(route[i].x(), route[i].y(), p_bar.z());
   const Eigen::Vector2d q = route.size() > 1 ? route[1] : route.front();

@@ -91,7 +91,8 @@ class PlanFollowingOperator final : public MarkerOperator {
   void move_toward(const Eigen::Vector3d& target, double speed, double dt, const Eigen::Vector3d& p_bar);
   Eigen::Vector3d point_ahead_on_route(const Eigen::Vector3d& p_bar, double ahead_m) const;
   /// The marker's target while leading: the farthest point of the roomiest field's route from
-  /// the team, up to lead.ahead_m along it, that the team sees in a straight line [m].
+  /// the team, up to lead.ahead_m along it, that the team sees in a straight line keeping
+  /// route_clearance_m [m].
   Eigen::Vector3d lead_target(const Eigen::Vector3d& p_bar) const;
   /// Whether the plan's point ahead is no nearer the goal by the route than the team.
   bool heads_away(const Eigen::Vector3d& p_bar, const std::optional<Eigen::Vector3d>& plan_point) const;

@@ -51,3 +51,19 @@ TEST_CASE("the nearest key is the one fewest edits away, offered when it is clos
   CHECK(flockxr::config::edit_distance("", "abc") == 3);
   CHECK(flockxr::config::edit_distance("kitten", "sitting") == 3);
 }
+
+TEST_CASE("a null value keeps the key's default, as if it were absent") {
+  const YAML::Node node = YAML::Load("{v: ~, list: ~, name: ~}");
+  Section s(node, "planner");
+  double v = 1.5;
+  s.read("v", v);
+  CHECK(v == 1.5);
+  std::string name = "paper";
+  s.read("name", name);
+  CHECK(name == "paper");
+  int items = 0;
+  s.for_each("list", [&](Section&) { ++items; });
+  CHECK(items == 0);
+  CHECK_THROWS_WITH_AS(s.require("v"), "planner.v: is required (line 1)", ConfigError);
+  CHECK_NOTHROW(s.finish());
+}

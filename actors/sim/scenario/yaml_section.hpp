@@ -129,12 +129,14 @@ class Section {
     if (!n) fail(key, "is required");
     return n;
   }
-  /// The value at `key`, or an undefined node (false in a condition) when it is absent.
+  /// The value at `key`, or an undefined node (false in a condition) when it is absent or
+  /// null (`key: ~`, which puts a key a base file set back to its default).
   YAML::Node get(const std::string& key) {
     read_.insert(key);
     if (!node_ || !node_.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
     const YAML::Node& map = node_;  // const lookup: never inserts the key
-    return map[key];
+    const YAML::Node value = map[key];
+    return value && value.IsNull() ? YAML::Node(YAML::NodeType::Undefined) : value;
   }
   /// Calls f(Section) for each element of the list at `key` (absent: nothing); anything but
   /// a list is an error.

@@ -86,7 +86,7 @@ int main(int argc, char** argv) {
   bool self_signed = false;
   app.add_flag("--tls-self-signed", self_signed, "Serve https/wss with a self-signed certificate made at start");
   app.add_option("--config", config_path, "Server configuration (YAML, see deploy/server.yaml)");
-  app.add_option("--scenario", scenario_path, "Scenario of the default session 'paper' (without --config)")
+  app.add_option("--scenario", scenario_path, "Scenario of the one session without --config, named after the scenario's name: (else the file's stem)")
       ->capture_default_str();
   app.add_option("--address", address, "Address to listen on (overrides the configuration)");
   app.add_option("--port", port, "Port, 0 for any free one (overrides the configuration)")->check(CLI::Range(0, 65535));

@@ -258,6 +258,14 @@ add_test(NAME "net: flockxr-client exits 3 at once when its hello is refused, an
 set_tests_properties("net: flockxr-client exits 3 at once when its hello is refused, and names --tls against a TLS server"
                      PROPERTIES TIMEOUT 90)
 
+# The demo's run on a user's own scenario (about 20 s): its session named after it, its own
+# operator (the operator model: it has no script) flown to its own goal.
+add_test(NAME "net: the demo flies a user's own scenario in a session named after it, with its own operator, to its goal"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/clients/demo_session_test.sh $<TARGET_FILE:flockxr-server>
+                 $<TARGET_FILE:flockxr-client> ${PROJECT_SOURCE_DIR}/deploy/scenarios)
+set_tests_properties("net: the demo flies a user's own scenario in a session named after it, with its own operator, to its goal"
+                     PROPERTIES TIMEOUT 150)
+
 # doctest_discover_tests splits a test name at ';' into fragments that match no test and pass:
 # such a test would never run.
 add_test(NAME "lint: no doctest test name holds a semicolon (ctest would run nothing for it)"

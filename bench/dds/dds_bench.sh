@@ -41,7 +41,7 @@ for _ in $(seq 1 300); do [ "$(grep -c "joined" "$work/server.log")" -ge "$n" ] 
 [ "$(grep -c "joined" "$work/server.log")" -ge "$n" ] || { echo "not every drone joined"; tail "$work/server.log"; exit 1; }
 
 warmup=3
-"$client" --port "$port" --role spectator --duration $((seconds + warmup)) --record-drones "$work/drones.csv" --quiet \
+"$client" --port "$port" --session dds_bench --role spectator --duration $((seconds + warmup)) --record-drones "$work/drones.csv" --quiet \
   > "$work/client.log" 2>&1 &
 client_pid=$!; pids+=("$client_pid")
 sleep "$warmup"

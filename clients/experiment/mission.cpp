@@ -5,7 +5,7 @@
 #include "sim/core/depth_sensor.hpp"
 #include "sim/core/drone_dynamics.hpp"
 #include "sim/core/plan_autopilot.hpp"
-#include "sim/core/scripted_operator.hpp"
+#include "sim/scenario/scenario_run.hpp"
 #include "team/core/control_round.hpp"
 
 #include <Eigen/Geometry>
@@ -69,11 +69,11 @@ RunLog run_mission(const sim::Scenario& sc, Condition condition, unsigned seed, 
   map::OccupancyMap map(sc.map);
   // The server's loop: the same round, its plans and its local copy of the map answered at once.
   team::ControlRound round(sim::round_config(sc));
-  sim::ScriptedOperator scripted(sc.operator_script);
   sim::PlanAutopilot autopilot = autopilot_of(sc.operator_script);
+  const auto own = options.person || condition == Condition::kAutonomous ? nullptr : sim::scenario_operator(sc);
   sim::MarkerOperator& person = options.person                      ? *options.person
                                 : condition == Condition::kAutonomous ? static_cast<sim::MarkerOperator&>(autopilot)
-                                                                      : scripted;
+                                                                      : *own;
   const sim::DepthSensor sensor(sc.sensor);
   std::mt19937 rng(seed);
 

@@ -52,9 +52,10 @@ struct RunLog {
 
 /// What a study varies in a run besides the scenario.
 struct MissionOptions {
-  /// The operator moving the marker; null: the scenario's scripted operator, or in
-  /// Condition::kAutonomous a sim::PlanAutopilot with the lead and speed of the script's first
-  /// follow_plan step and its leash. Not owned.
+  /// The operator moving the marker; null: the scenario's own (sim::scenario_operator: its
+  /// script, or the operator model when it has none), or in Condition::kAutonomous a
+  /// sim::PlanAutopilot with the lead and speed of the script's first follow_plan step and its
+  /// leash. Not owned.
   sim::MarkerOperator* person = nullptr;
   /// Only the first drone's depth camera fills the map (the paper's perception, A_0), not
   /// every drone's (the fused map).
@@ -63,7 +64,7 @@ struct MissionOptions {
 
 /// Runs the scenario closed-loop, faster than real time: simulated drones with depth sensors
 /// fill the map (which starts empty), and the server's own control round
-/// (team::ControlRound, as the team actor drives it) turns the scripted operator's marker and
+/// (team::ControlRound, as the team actor drives it) turns the operator's marker and
 /// the plans into commands, its plan requests and map queries answered at once; the drones'
 /// dynamics follow the commands. As in a session, the team first settles with nobody holding
 /// control (every drone below 0.05 m/s, 1-10 s), and the operator takes control a seeded

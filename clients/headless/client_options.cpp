@@ -1,5 +1,7 @@
 #include "client_options.hpp"
 
+#include "sim/scenario/scenario_run.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <iostream>
@@ -28,6 +30,11 @@ std::optional<protocol::DroneAction> parse_drone_action(const std::string& text)
   return protocol::DroneAction{text.substr(0, colon), kind};
 }
 
+std::string session_to_join(const ClientOptions& options, const sim::Scenario* script) {
+  if (options.session_given || !script) return options.hello.session;
+  return sim::default_session_name(*script, options.script_path);
+}
+
 CommandLine parse_command_line(int argc, char** argv) {
   CLI::App app{"Headless FlockXR client: join a session, watch, take control, play a scripted marker."};
   app.footer("Exit codes: 0 the goal reached or the time is up, 1 no connection or the server closed it, 2 a bad "
@@ -36,14 +43,16 @@ CommandLine parse_command_line(int argc, char** argv) {
   std::vector<std::string> drone_actions;
   app.add_option("--host", o.host)->capture_default_str();
   app.add_option("--port", o.port)->capture_default_str()->check(CLI::Range(1, 65535));
-  app.add_option("--session", o.hello.session)->capture_default_str();
+  app.add_option("--session", o.hello.session, "Default: the --script scenario's name (else its file's stem), else paper");
   app.add_option("--role", o.role_name, "spectator, operator or admin")
       ->check(CLI::IsMember({"spectator", "operator", "admin"}))
       ->capture_default_str();
   app.add_option("--token", o.hello.token, "The role's token");
   app.add_option("--name", o.hello.name)->capture_default_str();
   app.add_flag("--take-control", o.take_control, "Acquire control and keep it alive");
-  app.add_option("--script", o.script_path, "Scenario file whose operator script drives the marker (implies --take-control)");
+  app.add_option("--script", o.script_path,
+                 "Scenario file whose operator drives the marker (implies --take-control): its operator script, or the "
+                 "operator model when it has no steps");
   app.add_option("--record", o.record_path, "CSV file for the team's state");
   app.add_option("--metrics", o.metrics_path,
                  "With --script: the run's Table II metrics (metric,value rows as flockxr-experiment's table.csv)");
@@ -63,6 +72,7 @@ CommandLine parse_command_line(int argc, char** argv) {
     return {std::nullopt, app.exit(e)};
   }
   o.hello.role = role_of(o.role_name);
+  o.session_given = app.count("--session") > 0;
   if (!o.metrics_path.empty() && o.script_path.empty()) {
     std::cerr << "flockxr-client: --metrics needs --script (the scenario's world and goal)\n";
     return {std::nullopt, kExitUsage};

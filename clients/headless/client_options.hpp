@@ -1,6 +1,7 @@
 #pragma once
 
 #include "protocol/messages.hpp"
+#include "sim/scenario/scenario.hpp"
 
 #include <optional>
 #include <string>
@@ -14,6 +15,7 @@ struct ClientOptions {
   int port = 8080;
   /// The hello: session, role, token and name.
   protocol::Hello hello{protocol::kProtocolVersion, "paper", session::Role::kSpectator, "", "flockxr-client"};
+  bool session_given = false;           ///< --session was on the command line (else see session_to_join)
   std::string role_name = "spectator";  ///< the role as given (spectator, operator or admin), for the "joined" line
   bool take_control = false;            ///< acquire control and keep it alive (also with a script)
   std::string script_path;              ///< scenario whose operator script drives the marker; empty: none
@@ -37,6 +39,11 @@ struct CommandLine {
 /// Parses flockxr-client's command line (CLI11), checks what depends on what (--metrics needs
 /// --script) and reads --drone-action DRONE:ACTION into drone actions.
 CommandLine parse_command_line(int argc, char** argv);
+
+/// The session to join: --session when given, else the one a server started with the --script
+/// scenario names after it (sim::default_session_name: its `name:`, else the file's stem),
+/// else paper.
+std::string session_to_join(const ClientOptions& options, const sim::Scenario* script);
 
 /// One --drone-action value (DRONE:arm, disarm, offboard or hold), or none when it is not one.
 std::optional<protocol::DroneAction> parse_drone_action(const std::string& text);

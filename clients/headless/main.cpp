@@ -1,6 +1,6 @@
 // flockxr-client: a headless member of a FlockXR session. Joins with any role, prints what
-// arrives, can take control and play the scripted operator of a scenario file (the marker),
-// and records the team's state to CSV. This file only wires the parts: the command line
+// arrives, can take control and play the operator of a scenario file (its script, or the
+// operator model without one), and records the team's state to CSV. This file only wires the parts: the command line
 // (client_options), the member's state machine (member_machine), the CSV writers (team_csv),
 // the run's metrics (run_recorder) and the socket (ws_client).
 #include "client_options.hpp"
@@ -8,6 +8,7 @@
 #include "protocol/server_frames.hpp"
 #include "run_recorder.hpp"
 #include "sim/scenario/scenario.hpp"
+#include "sim/scenario/scenario_run.hpp"
 #include "team_csv.hpp"
 #include "ws_client.hpp"
 
@@ -79,7 +80,7 @@ struct Outputs {
 int main(int argc, char** argv) {
   const auto command_line = client::parse_command_line(argc, argv);
   if (!command_line.options) return command_line.exit_code;
-  const client::ClientOptions& o = *command_line.options;
+  client::ClientOptions o = *command_line.options;
 
   std::optional<sim::Scenario> scenario;
   if (!o.script_path.empty()) {
@@ -90,6 +91,13 @@ int main(int argc, char** argv) {
     }
     scenario = std::move(loaded.scenario);
   }
+  o.hello.session = client::session_to_join(o, scenario ? &*scenario : nullptr);
+  if (scenario && !o.quiet)
+    std::cout << "operator: " << (sim::has_operator_script(*scenario)
+                                      ? "the operator script of " + o.script_path + " (" +
+                                            std::to_string(scenario->operator_script.steps.size()) + " steps)"
+                                      : "the operator model (" + o.script_path + " has no operator script)")
+              << ", to the goal (" << scenario->goal.x() << ", " << scenario->goal.y() << ", " << scenario->goal.z() << ")\n";
   Outputs outputs;
   if (const auto opened = outputs.open(o, scenario); !opened) {
     std::cerr << "flockxr-client: " << opened.error().reason << "\n";

@@ -1,6 +1,7 @@
 #include "member_machine.hpp"
 
 #include "admittance/core/path_reference.hpp"
+#include "sim/scenario/scenario_run.hpp"
 
 #include <algorithm>
 #include <cstdarg>
@@ -37,7 +38,7 @@ std::optional<Eigen::Vector3d> plan_point(const std::vector<Eigen::Vector3d>& pl
 
 MemberMachine::MemberMachine(MemberPlan plan, const sim::Scenario* script, Clock::time_point start)
     : plan_(std::move(plan)), script_(script), start_(start), next_keep_alive_(start), next_status_(start) {
-  if (script_) person_.emplace(script_->operator_script);
+  if (script_) person_ = sim::scenario_operator(*script_);
 }
 
 Reaction MemberMachine::on_frame(const protocol::ServerFrame& frame) {

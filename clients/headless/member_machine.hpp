@@ -1,7 +1,7 @@
 #pragma once
 
 #include "protocol/server_frames.hpp"
-#include "sim/core/scripted_operator.hpp"
+#include "sim/core/marker_operator.hpp"
 #include "sim/scenario/scenario.hpp"
 
 #include <Eigen/Core>
@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -40,7 +41,7 @@ struct MemberCounts {
 };
 
 /// A headless member of a session as a state machine: what it does on each frame of the server
-/// (join, take control, keep it alive, play the scripted operator's marker on the plan, stop at
+/// (join, take control, keep it alive, play the scenario's operator's marker on the plan, stop at
 /// the goal) and as time passes. No socket and no clock of its own: it is given the decoded
 /// frames and the time, and answers with the messages to send and the lines to print.
 class MemberMachine {
@@ -51,9 +52,9 @@ class MemberMachine {
   /// How often a status line is printed (unless quiet).
   static constexpr std::chrono::seconds kStatusPeriod{1};
 
-  /// `script`: the scenario whose operator script moves the marker while the member holds
-  /// control, and whose goal ends the run (none: no marker); kept by reference, it must
-  /// outlive the machine. `start`: the run's start, the origin of the status lines' time.
+  /// `script`: the scenario whose own operator (sim::scenario_operator: its script, or the
+  /// operator model when it has none) moves the marker while the member holds control, and
+  /// whose goal ends the run (none: no marker); kept by reference, it must outlive the machine. `start`: the run's start, the origin of the status lines' time.
   MemberMachine(MemberPlan plan, const sim::Scenario* script, Clock::time_point start);
   MemberMachine(MemberPlan, sim::Scenario&&, Clock::time_point) = delete;
 
@@ -100,7 +101,7 @@ class MemberMachine {
 
   MemberPlan plan_;
   const sim::Scenario* script_;
-  std::optional<sim::ScriptedOperator> person_;
+  std::unique_ptr<sim::MarkerOperator> person_;
   Clock::time_point start_, next_keep_alive_, next_status_;
   bool joined_ = false, holding_ = false, reached_ = false, marker_moved_ = false;
   std::uint64_t member_ = 0, epoch_ = 0;

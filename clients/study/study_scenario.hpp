@@ -3,6 +3,7 @@
 #include "sim/core/plan_following_operator.hpp"
 #include "sim/core/scene_family.hpp"
 #include "sim/scenario/scenario.hpp"
+#include "sim/scenario/scenario_run.hpp"
 
 namespace flockxr::study {
 
@@ -11,16 +12,10 @@ namespace flockxr::study {
 /// is moved onto the scene's start and turned to face its goal.
 sim::Scenario scene_scenario(const sim::Scenario& base, const sim::Scene& scene);
 
-/// The operator model's parameters from a scenario, the same in every condition: its
-/// operator script (sim::operator_config_from_script: lead, leash, speeds, the suggestion,
-/// when it leads) and the planner's clearance (planner.robot_radius_m) for its true routes.
-sim::PlanFollowingOperatorConfig operator_model(const sim::Scenario& scenario);
-
-/// The centre of a scenario's drones at take-off [m].
-Eigen::Vector3d formation_centre(const sim::Scenario& scenario);
-
-/// The paper's scene (a scenario file's world, start and goal) as a scene of the family, so
-/// the operator model and the report treat it like any other: class two columns, index 0.
-sim::Scene scene_of(const sim::Scenario& scenario);
+/// The operator model's parameters from a scenario, the centre of its drones and its own
+/// scene (sim/scenario/scenario_run.hpp).
+using sim::formation_centre;
+using sim::operator_model;
+using sim::scene_of;
 
 }  // namespace flockxr::study

@@ -1,6 +1,7 @@
 #include "config/server_config.hpp"
 
 #include "session/core/admission.hpp"
+#include "sim/scenario/scenario_run.hpp"
 #include "sim/scenario/yaml_section.hpp"
 
 #include <algorithm>
@@ -259,9 +260,9 @@ ServerConfigResult default_server_config(const std::string& scenario_path) {
   }
   ServerConfig c;
   SessionEntry e;
-  e.session.name = "paper";
+  e.session.name = sim::default_session_name(*loaded.scenario, scenario_path);
   for (const auto& [key, role] : kRoles)
-    if (const auto env = env_token("paper", key); !env.empty()) e.session.tokens[role] = env;
+    if (const auto env = env_token(e.session.name, key); !env.empty()) e.session.tokens[role] = env;
   e.scenario_path = scenario_path;
   e.scenario = std::move(*loaded.scenario);
   c.sessions.push_back(std::move(e));

@@ -46,9 +46,10 @@ struct ServerConfigResult {
 };
 ServerConfigResult load_server_config(const std::string& path);
 
-/// The default when no file is given: one session "paper" on 127.0.0.1:8080, open to all
-/// unless FLOCKXR_PAPER_<ROLE>_TOKEN gives a role a token (then the roles without one are
-/// closed: without a file no role can be listed open).
+/// The default when no file is given: one session on 127.0.0.1:8080 that flies the scenario
+/// at `scenario_path`, named after it (sim::default_session_name: its `name:`, else the file's
+/// stem; paper.yaml: "paper"), open to all unless FLOCKXR_<SESSION>_<ROLE>_TOKEN gives a role a
+/// token (then the roles without one are closed: without a file no role can be listed open).
 ServerConfigResult default_server_config(const std::string& scenario_path);
 
 /// One line per session saying which roles anyone may join without a token, for the start

@@ -74,3 +74,22 @@ TEST_CASE("drone actions: DRONE:arm, disarm, offboard or hold") {
   CHECK_FALSE(client::parse_drone_action("drone2").has_value());
   CHECK_FALSE(client::parse_drone_action("drone2:").has_value());
 }
+
+TEST_CASE("the session joined: --session when given, else the script's scenario's name, else its file's stem") {
+  sim::Scenario mine;
+  mine.name = "mine";
+  auto c = parse({"--script", "rooms/my-room.yaml"});
+  REQUIRE(c.options);
+  CHECK(client::session_to_join(*c.options, &mine) == "mine");
+  sim::Scenario unnamed;
+  CHECK(client::session_to_join(*c.options, &unnamed) == "my-room");
+  c = parse({"--script", "rooms/my-room.yaml", "--session", "paper"});
+  REQUIRE(c.options);
+  CHECK(client::session_to_join(*c.options, &mine) == "paper");
+  c = parse({"--session", "lab"});
+  REQUIRE(c.options);
+  CHECK(client::session_to_join(*c.options, nullptr) == "lab");
+  c = parse({});
+  REQUIRE(c.options);
+  CHECK(client::session_to_join(*c.options, nullptr) == "paper");
+}

@@ -186,6 +186,36 @@ TEST_CASE("holding control, the script drives the marker along the plan on each 
   CHECK_FALSE(m.marker_moved());
 }
 
+TEST_CASE("a scenario without an operator script is flown by the operator model, along the plan to its goal") {
+  sim::Scenario sc;
+  sc.goal = Vector3d(4, 0, 1);
+  sim::DroneSpawn drone;
+  drone.position = Vector3d(0, 0, 1);
+  sc.drones = {drone};
+  sc.operator_script.start_delay_s = 0.0;
+  MemberMachine m(operator_plan(), &sc, MemberMachine::Clock::now());
+  m.on_frame(welcome(7));
+  m.on_frame(held_by(7, 2, "ada"));
+  std::vector<Vector3d> line;
+  for (int i = 0; i <= 50; ++i) line.emplace_back(0.1 * i, 0, 1);
+  m.on_frame(protocol::PlanPath{1, 0.0, line, "ok"});
+  // The model's first update puts the marker on the team, then its hand (0.4 m/s) follows the
+  // plan: it moves along x, toward the goal.
+  double x = 0.0;
+  for (int k = 1; k <= 20; ++k) {
+    const auto r = m.on_frame(team_at(0.1 * k, Vector3d(0, 0, 1)));
+    CHECK(m.marker_moved());
+    CHECK(only<protocol::UserTarget>(r).position.isApprox(m.marker()));
+    CHECK(m.marker().x() >= x);
+    x = m.marker().x();
+  }
+  CHECK(x > 0.5);
+  CHECK(std::abs(m.marker().y()) < 1e-6);
+  CHECK_FALSE(m.reached_goal());
+  m.on_frame(team_at(2.1, Vector3d(3.7, 0, 1)));
+  CHECK(m.reached_goal());
+}
+
 TEST_CASE("an Unauthorized or VersionMismatch error before the welcome is a refusal, but not after it or with another code") {
   const auto t0 = MemberMachine::Clock::now();
   MemberMachine refused(operator_plan(), nullptr, t0);

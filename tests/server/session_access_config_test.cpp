@@ -92,3 +92,26 @@ TEST_CASE("the default configuration closes the roles without a token once one i
   CHECK(session::open_roles(access_of(*r.config)).empty());
   CHECK(session::join_refusal(access_of(*r.config), session::Role::kAdmin, "").has_value());
 }
+
+TEST_CASE("without a configuration the one session is named after its scenario, else after the file") {
+  const std::string scenarios = FLOCKXR_SOURCE_DIR "/deploy/scenarios/";
+  auto r = server::default_server_config(scenarios + "paper.yaml");
+  REQUIRE_MESSAGE(r.config.has_value(), r.error);
+  CHECK(r.config->sessions[0].session.name == "paper");
+  r = server::default_server_config(scenarios + "room.yaml");
+  REQUIRE_MESSAGE(r.config.has_value(), r.error);
+  CHECK(r.config->sessions[0].session.name == "room");
+  const std::string path = "/tmp/flockxr_unnamed_" + std::to_string(::getpid()) + ".yaml";
+  {
+    std::ofstream out(path);
+    out << "goal: [1, 0, 1]\ndrones: [{position: [0, 0, 1]}]\n";
+  }
+  setenv(("FLOCKXR_FLOCKXR_UNNAMED_" + std::to_string(::getpid()) + "_OPERATOR_TOKEN").c_str(), "op", 1);
+  r = server::default_server_config(path);
+  unsetenv(("FLOCKXR_FLOCKXR_UNNAMED_" + std::to_string(::getpid()) + "_OPERATOR_TOKEN").c_str());
+  std::remove(path.c_str());
+  REQUIRE_MESSAGE(r.config.has_value(), r.error);
+  CHECK(r.config->sessions[0].session.name == "flockxr_unnamed_" + std::to_string(::getpid()));
+  // The session's tokens come from the environment under its own name.
+  CHECK(r.config->sessions[0].session.tokens.count(session::Role::kOperator) == 1);
+}

@@ -20,7 +20,7 @@ target_link_libraries(flockxr_control_tests PRIVATE flockxr::admittance flockxr:
 doctest_discover_tests(flockxr_control_tests TEST_PREFIX "control: ")
 
 add_executable(flockxr_sim_tests sim/sim_test.cpp sim/scene_family_test.cpp sim/plan_following_operator_test.cpp
-  sim/yaml_section_test.cpp)
+  sim/yaml_section_test.cpp sim/scenario_docs_test.cpp)
 target_compile_definitions(flockxr_sim_tests PRIVATE FLOCKXR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(flockxr_sim_tests PRIVATE flockxr::sim flockxr::scenario flockxr_doctest_main flockxr::options)
 doctest_discover_tests(flockxr_sim_tests TEST_PREFIX "sim: ")

@@ -1,9 +1,10 @@
 # The scenario of the paper's experiment (Section IV): three drones, two obstacles with a gap
 # on the straight line to the goal G = [5.5, -0.1] m, perception 3 m at 0.2 m voxels,
 # replanning every 2 s, the loop at 50 Hz. Units: metres, seconds, newtons, degrees.
-# Every key is optional except goal and drones; omitted keys keep the documented defaults.
-# Another scenario can derive from this one (fleet.yaml, mixed.yaml): `base: paper.yaml` and only
-# the keys that differ. Mappings merge key by key, any other value (lists too) replaces the base's,
+# Every key is optional except goal and drones; omitted keys keep the documented defaults
+# (docs/SCENARIOS.md: every key with its unit, default and an example).
+# Another scenario can derive from this one (room.yaml, fleet.yaml, mixed.yaml): `base: paper.yaml`
+# (relative to the deriving file's directory) and only the keys that differ. Mappings merge key by key, any other value (lists too) replaces the base's,
 # `drones` entries merge into the base's drone with the same id (new ids are appended); see
 # actors/sim/scenario/scenario_base.hpp.
 name: paper

@@ -46,6 +46,9 @@ TEST_CASE("the nearest key is the one fewest edits away, offered when it is clos
   CHECK(unknown_key_message("vmax_mps", planner).find("(did you mean v_max_mps?)") != std::string::npos);
   CHECK(unknown_key_message("rho_user", planner).find("(did you mean rho_usr?)") != std::string::npos);
   CHECK(unknown_key_message("speed", planner).find("did you mean") == std::string::npos);
+  // Every letter different is not near, however short.
+  CHECK(unknown_key_message("zz", {"id", "p"}) == "is not a known key; expected one of: id, p");
+  CHECK(unknown_key_message("mx", {"max", "min"}).find("(did you mean max?)") != std::string::npos);
   CHECK(unknown_key_message("x", {}) == "is not a known key; this mapping takes no keys");
   CHECK(flockxr::config::edit_distance("planer", "planner") == 1);
   CHECK(flockxr::config::edit_distance("", "abc") == 3);

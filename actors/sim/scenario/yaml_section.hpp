@@ -44,7 +44,8 @@ inline std::size_t edit_distance(const std::string& a, const std::string& b) {
 
 /// What an unknown `key` is told: "is not a known key (did you mean K?); expected one of: A, B",
 /// with the nearest of `known` (fewest edits) when it is close (one starts with the other, or
-/// at most a third of its letters differ) and every key of `known` in order.
+/// at most two or a third of its letters differ, and not all of the shorter's) and every key
+/// of `known` in order.
 inline std::string unknown_key_message(const std::string& key, const std::set<std::string>& known) {
   std::string message = "is not a known key";
   if (known.empty()) return message + "; this mapping takes no keys";
@@ -56,7 +57,8 @@ inline std::string unknown_key_message(const std::string& key, const std::set<st
       best = d;
     }
   const bool prefix = key.size() >= 3 && (nearest->rfind(key, 0) == 0 || key.rfind(*nearest, 0) == 0);
-  if (prefix || best <= std::max<std::size_t>(2, nearest->size() / 3)) message += " (did you mean " + *nearest + "?)";
+  const bool close = best <= std::max<std::size_t>(2, nearest->size() / 3) && best < std::min(key.size(), nearest->size());
+  if (prefix || close) message += " (did you mean " + *nearest + "?)";
   message += "; expected one of: ";
   bool first = true;
   for (const auto& k : known) {

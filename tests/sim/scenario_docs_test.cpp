@@ -68,6 +68,7 @@ TEST_CASE("docs/SCENARIOS.md documents every key of every section the scenario l
       {"sensor", drone + "sensor: {zz_unknown: 1}\n"},
       {"operator", drone + "operator: {zz_unknown: 1}\n"},
       {"operator.suggestion", drone + "operator: {suggestion: {zz_unknown: 1}}\n"},
+      {"operator.lead", drone + "operator: {lead: {zz_unknown: 1}}\n"},
       {"operator.steps[]", drone + "operator: {steps: [{kind: follow_plan, zz_unknown: 1}]}\n"},
   };
   for (const auto& [section, body] : sections) {

@@ -37,14 +37,15 @@ std::string command_line(int argc, char** argv) {
 
 /// Prints every condition's success per scene class with its 95 % Wilson interval, and the
 /// runs that failed or collided. Fails (exit 3) when shared control reached the goal in fewer
-/// than `min_success` of its runs on some class, any run of any condition collided, or a
+/// than `min_success` of its runs on some class, any run of any condition collided or had two
+/// drones closer than the scenario's floor (a near collision, RunResult::near_collision), or a
 /// shared-control run came closer to an obstacle than the planner's clearance minus the team's
 /// spread (Metrics::min_clearance_margin_m below zero). The baseline's and the autonomous
 /// team's rates are reported, never required.
 int check(const std::vector<study::RunResult>& runs, double min_success) {
   int status = 0;
   for (const auto c : study::kConditions) {
-    std::size_t n = 0, reached = 0, collided = 0, inside = 0;
+    std::size_t n = 0, reached = 0, collided = 0, inside = 0, near = 0;
     for (const auto& r : runs) {
       if (r.condition != c) continue;
       ++n;
@@ -53,6 +54,12 @@ int check(const std::vector<study::RunResult>& runs, double min_success) {
       if (r.collided)
         std::printf("  %s scene %zu (%s) seed %u collided: a drone %.3f m from an obstacle\n", experiment::to_string(c),
                     r.scene, sim::to_string(r.kind), r.seed, r.metrics.min_obstacle_distance_m);
+      if (r.near_collision) {
+        ++near;
+        std::printf("  %s scene %zu (%s) seed %u: drones %zu and %zu %.3f m apart at %.1f s, below the floor %.2f m\n",
+                    experiment::to_string(c), r.scene, sim::to_string(r.kind), r.seed, r.closest_pair_a, r.closest_pair_b,
+                    r.metrics.min_inter_agent_distance_m, r.closest_pair_t_s, r.separation_floor_m);
+      }
       if (r.metrics.min_clearance_margin_m < 0.0) {
         ++inside;
         if (c == experiment::Condition::kShared)
@@ -65,9 +72,10 @@ int check(const std::vector<study::RunResult>& runs, double min_success) {
                     r.metrics.min_obstacle_distance_m);
     }
     if (n == 0) continue;
-    std::printf("%-10s reached the goal in %zu/%zu runs (%.0f %%), %zu with a collision, %zu inside the clearance margin\n",
+    std::printf("%-10s reached the goal in %zu/%zu runs (%.0f %%), %zu with a collision, %zu inside the clearance margin, "
+                "%zu with a drone-to-drone near collision\n",
                 experiment::to_string(c), reached, n, 100.0 * static_cast<double>(reached) / static_cast<double>(n), collided,
-                inside);
+                inside, near);
     for (const auto k : sim::kSceneClasses) {
       std::size_t kn = 0, kr = 0;
       for (const auto& r : runs)
@@ -78,11 +86,11 @@ int check(const std::vector<study::RunResult>& runs, double min_success) {
       if (c == experiment::Condition::kShared && static_cast<double>(kr) + 1e-9 < min_success * static_cast<double>(kn))
         status = 3;
     }
-    if (collided > 0 || (c == experiment::Condition::kShared && inside > 0)) status = 3;
+    if (collided > 0 || near > 0 || (c == experiment::Condition::kShared && inside > 0)) status = 3;
   }
   if (status)
-    std::printf("FAILED: shared control below %.0f %% success on a class, a collision, or shared control inside the "
-                "clearance margin\n",
+    std::printf("FAILED: shared control below %.0f %% success on a class, a collision, a near collision between "
+                "drones, or shared control inside the clearance margin\n",
                 100.0 * min_success);
   return status;
 }

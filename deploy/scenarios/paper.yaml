@@ -103,6 +103,7 @@ team:                            # eq. 5-6, Section IV-B
   standoff_brake_mps2: 0.75      # ... braking at this (at most max_accel_mps2; the rest is for obstacles seen late)
   drone_radius_m: 0.15           # one drone's body with its propellers [m] (a compact 1.5 kg quadrotor, the paper's class)
   separation_margin_m: 0.1       # room between two bodies [m]: no two drones closer than 2 x 0.15 + 0.1 = 0.4 m, centre to centre
+  separation_tracking_m: 0.05    # the team law keeps the commands 0.05 m more apart: room for the drones' tracking error [m]
 
 dynamics:                        # each drone's own flight controller and response
   position_gain: 4.0

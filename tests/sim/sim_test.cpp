@@ -184,7 +184,8 @@ TEST_CASE("the drone radius and the separation margin are scenario keys: the flo
   REQUIRE(r.scenario);
   CHECK(flockxr::team::separation_floor_m(r.scenario->control.team) == doctest::Approx(0.4));
   r = parse_scenario(head + "team: {drone_radius_m: -0.1}\n");
-  CHECK(r.error.find("team: drone_radius_m and separation_margin_m must be >= 0") != std::string::npos);
+  CHECK(r.error.find("team: drone_radius_m, separation_margin_m and separation_tracking_m must be >= 0") !=
+        std::string::npos);
   r = parse_scenario(head + "team: {drone_radius_m: 0.7, separation_margin_m: 0.2}\n");
   CHECK(r.error.find("must be below desired_distance_m") != std::string::npos);
 }

@@ -2,10 +2,11 @@
 # The method on a small family: 8 scenes (one of each class, the four that defeat a local
 # planner among them), one seed, three conditions (baseline, shared, autonomous).
 # Asserts what the method must meet: shared control reaches the goal in at least 95 % of the
-# runs of every class, no drone of any condition comes closer than 0.15 m to an obstacle, and in
-# shared control none comes closer than the planner's clearance minus the team's spread
-# (flockxr-study exits 3 otherwise), and that the report is written. The baseline's and the
-# autonomous team's rates are printed, not required (docs/EXPERIMENT.md has them).
+# runs of every class, no drone of any condition comes closer than 0.15 m to an obstacle nor two
+# drones closer than the scenario's floor (0.4 m centre to centre), and in shared control none
+# comes closer than the planner's clearance minus the team's spread (flockxr-study exits 3
+# otherwise), and that the report is written. The baseline's and the autonomous team's rates are
+# printed, not required (docs/EXPERIMENT.md has them).
 set -euo pipefail
 exe="$1"
 out="$(mktemp -d)"
@@ -14,7 +15,9 @@ status=0
 "$exe" --family 8 --seeds 1 --jobs 2 --min-success 0.95 --out "$out" > "$out/log.txt" 2> "$out/progress.txt" || status=$?
 cat "$out/log.txt"
 [ "$status" -eq 0 ] || { echo "study: the family failed the bar (exit $status)"; exit 1; }
-grep -q "^shared .* 0 with a collision, 0 inside the clearance margin$" "$out/log.txt"
+grep -q "^shared .* 0 with a collision, 0 inside the clearance margin, 0 with a drone-to-drone near collision$" "$out/log.txt"
+grep -q "^baseline .* 0 with a collision, .* 0 with a drone-to-drone near collision$" "$out/log.txt"
+grep -q "^autonomous .* 0 with a collision, .* 0 with a drone-to-drone near collision$" "$out/log.txt"
 for f in table.md table.csv runs.csv scenes.svg paired_min_obstacle_distance_m.svg; do
   [ -s "$out/$f" ] || { echo "missing $f"; exit 1; }
 done

@@ -242,3 +242,65 @@ TEST_CASE("a team closing up behind its braking leader does not push the leader 
   // ... WITH it the leader stops at the standoff (a step's travel of tolerance)
   CHECK(leader_closest_to_wall(c) >= c.obstacle_standoff_m - 0.02);
 }
+
+namespace {
+
+/// Two drones abreast in a 1.3 m gap along x, 0.6 m apart and closing at 0.3 m/s each, the
+/// gap's sides pushing each toward the other (F_rep,i of 2 N, what the sides of the gap give
+/// a drone 0.25 m from them), the migration point in the gap's middle moving along it at
+/// 0.4 m/s. Returns their smallest distance [m] over 10 s, checking the limits at every step
+/// and that they move on along the gap.
+double closest_in_a_squeeze(const TeamConfig& c) {
+  TeamController team(c);
+  std::vector<AgentState> agents{{Vector3d(0, 0.3, 1), Vector3d(0.4, -0.3, 0)}, {Vector3d(0, -0.3, 1), Vector3d(0.4, 0.3, 0)}};
+  const std::vector<Vector3d> squeeze{Vector3d(0, -2.0, 0), Vector3d(0, 2.0, 0)};
+  double closest = 1e9;
+  const double dt = 0.02;
+  for (int k = 0; k < 500; ++k) {
+    const Vector3d p_c(0.4 * k * dt, 0, 1);
+    const auto cmds = team.step(agents, p_c, Vector3d(0.4, 0, 0), squeeze, dt);
+    for (const auto& cmd : cmds) {
+      CHECK(cmd.a.norm() <= c.max_accel_mps2 + 1e-9);
+      CHECK(cmd.v.norm() <= c.max_speed_mps + 1e-9);
+    }
+    follow(agents, cmds);
+    closest = std::min(closest, distance(agents, 0, 1));
+  }
+  CHECK(agents[0].p.x() > 3.0);  // the floor takes only the approach: both went on along the gap
+  CHECK(agents[1].p.x() > 3.0);
+  return closest;
+}
+
+}  // namespace
+
+TEST_CASE("the separation limits keep every approach within its envelope and leave other motion alone") {
+  const std::vector<ApproachLimit> limits{{Vector3d(0, 1, 0), 0.2}, {Vector3d(1, 0, 0), 0.0}};
+  // GIVEN a velocity toward both hazards THEN after the step it keeps both limits
+  const Vector3d v(0.3, 0.5, 0.1);
+  const Vector3d a = hold_limits(Vector3d(0.2, 0.2, 0.5), v, limits, 100.0, 0.02);
+  const Vector3d after = v + a * 0.02;
+  CHECK(after.y() <= 0.2 + 1e-9);
+  CHECK(after.x() <= 1e-9);
+  CHECK(after.z() == doctest::Approx(0.1 + 0.5 * 0.02));  // across both: untouched
+  // GIVEN a velocity within every limit THEN eq. 5's acceleration is unchanged
+  CHECK(hold_limits(Vector3d(0.1, 0.1, 0), Vector3d(-0.5, 0.1, 0), limits, 1.5, 0.02).isApprox(Vector3d(0.1, 0.1, 0)));
+  // GIVEN more than the limit can brake in one step THEN the acceleration stays within it
+  CHECK(hold_limits(Vector3d::Zero(), Vector3d(0.8, 0, 0), limits, 1.5, 0.02).norm() <= 1.5 + 1e-9);
+  // The neighbour's envelope: each of two drones at 0.7 m may approach at sqrt(0.75 (0.7 - 0.45))
+  CHECK(neighbour_limit(Vector3d(1, 0, 0), 0.7, 0.45, 0.75).allowed_mps == doctest::Approx(std::sqrt(0.75 * 0.25)));
+  CHECK(neighbour_limit(Vector3d(1, 0, 0), 0.3, 0.45, 0.75).allowed_mps == 0.0);
+}
+
+TEST_CASE("two drones squeezed toward each other in a 1.3 m gap keep the floor, 2 drone radii plus the margin") {
+  TeamConfig c;
+  c.max_accel_mps2 = 1.5;
+  c.max_speed_mps = 0.8;
+  // WITHOUT the separation layer the gap's sides and the tracking drive them within two radii
+  // of each other: their bodies touch
+  TeamConfig off = c;
+  off.drone_radius_m = 0.0;
+  off.separation_margin_m = 0.0;
+  CHECK(closest_in_a_squeeze(off) < 2.0 * c.drone_radius_m);
+  // WITH it the commands keep the floor plus the tracking room (a step's travel of tolerance)
+  CHECK(closest_in_a_squeeze(c) >= separation_floor_m(c) + c.separation_tracking_m - 0.005);
+}

@@ -166,6 +166,7 @@ void read_control(Section& root, team::ControlLoopConfig& c) {
     s.read("standoff_brake_mps2", t.standoff_brake_mps2);
     s.read("drone_radius_m", t.drone_radius_m);
     s.read("separation_margin_m", t.separation_margin_m);
+    s.read("separation_tracking_m", t.separation_tracking_m);
     s.finish();
     if (const char* why = team::validate(t); why[0] != '\0') s.fail("", why);
   }

@@ -35,6 +35,11 @@ struct TeamConfig {
   /// separation_floor_m() = 2 drone_radius_m + separation_margin_m, centre to centre (the
   /// team law's separation layer, hold_separation). A floor of 0 switches the layer off.
   double separation_margin_m = 0.1;
+  /// Room for the drones' tracking error [m]: the separation layer keeps the commands (and the
+  /// drones, the nearer pair) separation_floor_m() + this apart, so that the drones, which
+  /// overshoot their commands a little, stay at separation_floor_m() or farther (as
+  /// obstacle_standoff_m keeps 0.05 m more than the study's collision distance).
+  double separation_tracking_m = 0.05;
 };
 
 /// The closest two drones may come, centre to centre [m]: 2 drone_radius_m + separation_margin_m.

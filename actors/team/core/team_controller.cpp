@@ -1,6 +1,7 @@
 #include "team/core/team_controller.hpp"
 
 #include "team/core/cohesion.hpp"
+#include "team/core/separation.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -23,10 +24,10 @@ const char* validate(const TeamConfig& c) {
   if (!std::isfinite(c.obstacle_standoff_m)) return "obstacle_standoff_m must be finite";
   if (!positive(c.standoff_brake_mps2) || c.standoff_brake_mps2 > c.max_accel_mps2)
     return "standoff_brake_mps2 must be > 0 and at most max_accel_mps2";
-  if (!non_negative(c.drone_radius_m) || !non_negative(c.separation_margin_m))
-    return "drone_radius_m and separation_margin_m must be >= 0";
-  if (separation_floor_m(c) >= c.desired_distance_m)
-    return "2 drone_radius_m + separation_margin_m must be below desired_distance_m";
+  if (!non_negative(c.drone_radius_m) || !non_negative(c.separation_margin_m) || !non_negative(c.separation_tracking_m))
+    return "drone_radius_m, separation_margin_m and separation_tracking_m must be >= 0";
+  if (separation_floor_m(c) + c.separation_tracking_m >= c.desired_distance_m)
+    return "2 drone_radius_m + separation_margin_m + separation_tracking_m must be below desired_distance_m";
   return "";
 }
 
@@ -43,6 +44,30 @@ Eigen::Vector3d clamp_norm(const Eigen::Vector3d& x, double limit) {
 }  // namespace
 
 TeamController::TeamController(const TeamConfig& config) : config_(checked(config)) {}
+
+void TeamController::hold_separation(std::size_t i, std::span<const AgentState> agents, double floor,
+                                     const std::optional<NearestObstacle>& nearest, double dt) {
+  const TeamConfig& c = config_;
+  const AgentCommand& me = commands_[i];
+  limits_.clear();
+  bool binds = false;
+  const Eigen::Vector3d after = me.v + accelerations_[i] * dt;
+  grid_.for_each_neighbor(i, c.interaction_radius_m, [&](std::size_t j) {
+    // The nearer of the two pairs, commands or drones: the floor holds for both.
+    const Eigen::Vector3d between = commands_[j].p - me.p;
+    const double distance = std::min(between.norm(), (agents[j].p - agents[i].p).norm());
+    Eigen::Vector3d toward = between.norm() > 1e-9 ? Eigen::Vector3d(between.normalized())
+                                                   : Eigen::Vector3d((agents[j].p - agents[i].p).normalized());
+    if (!toward.allFinite()) return;  // two drones at one point: no direction to keep apart along
+    limits_.push_back(neighbour_limit(toward, distance, floor, c.standoff_brake_mps2));
+    binds = binds || after.dot(toward) > limits_.back().allowed_mps;
+  });
+  if (!binds) return;
+  // The obstacle standoff's limit too, so that keeping the floor never drives a drone into a wall.
+  if (nearest && c.obstacle_standoff_m > 0.0)
+    limits_.push_back(obstacle_limit(*nearest, c.obstacle_standoff_m, c.standoff_brake_mps2));
+  accelerations_[i] = hold_limits(accelerations_[i], me.v, limits_, c.max_accel_mps2, dt);
+}
 
 AgentCommand TeamController::restart_from(const AgentState& drone) const {
   // A drone can fly faster than the team's cap (its own controller overshoots): the command
@@ -90,6 +115,10 @@ std::span<const AgentCommand> TeamController::step(std::span<const AgentState> a
       accelerations_[i] = hold_standoff(accelerations_[i], me.v, nearest[i], c.obstacle_standoff_m, c.standoff_brake_mps2,
                                         c.max_accel_mps2, dt);
   }
+  // A floor of 0 switches the layer off; otherwise the commands keep the tracking room more.
+  const double floor = separation_floor_m(c) > 0.0 ? separation_floor_m(c) + c.separation_tracking_m : 0.0;
+  if (floor > 0.0)
+    for (std::size_t i = 0; i < n; ++i) hold_separation(i, agents, floor, i < nearest.size() ? nearest[i] : std::nullopt, dt);
   for (std::size_t i = 0; i < n; ++i) {
     AgentCommand& cmd = commands_[i];
     cmd.a = accelerations_[i];

@@ -2,6 +2,7 @@
 
 #include "team/core/neighbor_grid.hpp"
 #include "team/core/obstacle_standoff.hpp"
+#include "team/core/separation.hpp"
 #include "team/core/team_config.hpp"
 
 #include <Eigen/Core>
@@ -36,7 +37,12 @@ struct AgentCommand {
 /// back, a gust) restarts from the drone, so the team never commands what a drone cannot
 /// follow. Given each drone's nearest known obstacle, no command approaches it faster than it
 /// can stop obstacle_standoff_m from it (hold_standoff): the cohesion of a team that closes up
-/// behind a braking drone cannot push that drone into what lies ahead. Every command keeps |v| <= max_speed_mps and |a| <= max_accel_mps2, and between
+/// behind a braking drone cannot push that drone into what lies ahead. Likewise no command
+/// approaches a neighbour faster than the two can stop separation_floor_m(config) apart,
+/// 2 drone_radius_m + separation_margin_m centre to centre (measured between the commands and
+/// between the drones, the nearer pair), braking at standoff_brake_mps2 each (hold_limits, a
+/// safety layer after eq. 5 like the standoff: eq. 5 is unchanged wherever it keeps the
+/// floor by itself). Every command keeps |v| <= max_speed_mps and |a| <= max_accel_mps2, and between
 /// restarts its velocity changes by at most max_accel_mps2 per second and its position by
 /// exactly v dt.
 class TeamController {
@@ -61,12 +67,17 @@ class TeamController {
 
  private:
   AgentCommand restart_from(const AgentState& drone) const;
+  /// The separation layer on drone i's acceleration: no approach toward a neighbour faster
+  /// than the two can stop `floor` [m] apart (hold_limits), the obstacle standoff kept too.
+  void hold_separation(std::size_t i, std::span<const AgentState> agents, double floor,
+                       const std::optional<NearestObstacle>& nearest, double dt);
 
   TeamConfig config_;
   NeighborGrid grid_;
   std::vector<Eigen::Vector3d> positions_;
   std::vector<AgentCommand> commands_;
   std::vector<Eigen::Vector3d> accelerations_;
+  std::vector<ApproachLimit> limits_;
 };
 
 }  // namespace flockxr::team

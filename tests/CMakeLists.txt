@@ -10,7 +10,10 @@ add_executable(flockxr_map_tests map/occupancy_map_test.cpp map/change_journal_t
 target_link_libraries(flockxr_map_tests PRIVATE flockxr::map flockxr_test_support flockxr_doctest_main flockxr::options)
 doctest_discover_tests(flockxr_map_tests TEST_PREFIX "map: ")
 
-add_executable(flockxr_planner_tests planner/primitive_test.cpp planner/heuristic_test.cpp planner/planner_test.cpp)
+# With the planner bench's scenes (bench/scenes.cpp): the exact clearance of their plans.
+add_executable(flockxr_planner_tests planner/primitive_test.cpp planner/heuristic_test.cpp planner/planner_test.cpp
+  ${PROJECT_SOURCE_DIR}/bench/scenes.cpp)
+target_include_directories(flockxr_planner_tests PRIVATE ${PROJECT_SOURCE_DIR}/bench)
 target_link_libraries(flockxr_planner_tests PRIVATE flockxr::planner flockxr_test_support flockxr_doctest_main flockxr::options)
 doctest_discover_tests(flockxr_planner_tests TEST_PREFIX "planner: ")
 

@@ -1,5 +1,6 @@
 #include "map/core/occupancy_map.hpp"
 #include "planner/core/planner.hpp"
+#include "scenes.hpp"
 #include "sim/core/world.hpp"
 #include "support/scans.hpp"
 
@@ -317,14 +318,54 @@ TEST_CASE("a virtual goal inside an obstacle moves to the nearest reachable plac
   for (double y : {-2.0, 2.0}) test::scan_around(blocked, block, Vector3d(2.0, y, 1.0));
   test::scan_around(blocked, block, Vector3d(0.5, 0.0, 1.0));
   PlannerConfig tight = untimed();
-  tight.goal_tolerance_m = 0.2;
+  // The moved goal is a cell centre at the radius from the block's voxels; the lattice's ends
+  // from this start lie 0.42 m apart along x, so the nearest end that keeps the radius at the
+  // exact point is 0.38 m from it.
+  tight.goal_tolerance_m = 0.4;
   tight.z_min_m = 0.5;  // the band the sensors saw: above it the block's faces are unknown
   tight.z_max_m = 1.5;
   const auto inside = Planner(tight).plan(from_rest(Vector3d(-0.5, 0, 1), Vector3d(1.6, 0, 1)), blocked);
   REQUIRE_MESSAGE(inside.ok(), inside.reason);
   CHECK(inside.stats.goal_moved_m > 0.4);
   CHECK(inside.virtual_goal.x() < 1.2 - tight.robot_radius_m);
-  CHECK(clearance(inside.trajectory, block) >= tight.robot_radius_m - 0.1);
+  // The true surface lies behind the voxels' (up to the 1 cm range noise in front of them)
+  CHECK(clearance(inside.trajectory, block) >= tight.robot_radius_m - 0.02);
+}
+
+TEST_CASE("plans keep the robot radius from every occupied voxel's surface at the exact point, sampled every 0.05 s") {
+  // The planner bench's 25 scenes (the paper's and 24 seeded clutters, mapped by three drones'
+  // depth cameras), robot radius 0.3 m. Before the check took the distance from the exact
+  // point, 15 of these plans came within 0.20-0.29 m of a voxel's surface (docs/BENCHMARKS.md).
+  const PlannerConfig config = untimed();
+  REQUIRE(config.robot_radius_m == 0.3);
+  const Planner planner(config);
+  int plans = 0;
+  for (const bench::Scene& scene : bench::planner_scenes(24)) {
+    const auto result = planner.plan(from_rest(scene.start, scene.goal, scene.user_force_n), *scene.map);
+    if (result.trajectory.empty()) continue;
+    ++plans;
+    double closest = std::numeric_limits<double>::infinity();
+    for (int k = 0; 0.05 * k <= result.trajectory.duration_s() + 1e-9; ++k)
+      if (const auto v = scene.map->nearest_occupied(result.trajectory.at(0.05 * k).p, 1.0))
+        closest = std::min(closest, v->distance_m);
+    CHECK_MESSAGE(closest >= config.robot_radius_m - 1e-9, scene.name);
+  }
+  CHECK(plans >= 24);
+}
+
+TEST_CASE("the distance from a point to the nearest occupied voxel's surface is exact below the bound, a bound above it") {
+  map::OccupancyMap m;
+  const sim::World wall({sim::Box{Vector3d(1.0, -2.0, 0.0), Vector3d(1.4, 2.0, 2.0)}}, {}, false);
+  test::scan_around(m, wall, Vector3d(0.0, 0.0, 1.0));
+  const auto field = map::DistanceField::build(m, Vector3d(-1, -1, 0), Vector3d(2, 1, 2));
+  for (const Vector3d p : {Vector3d(0.55, 0.03, 1.01), Vector3d(0.71, -0.37, 0.93), Vector3d(0.2, 0.0, 1.0),
+                           Vector3d(0.93, 0.11, 1.19)}) {
+    const double exact = m.nearest_occupied(p, 2.0)->distance_m;
+    const double d = field.surface_distance_at(p, 0.5);
+    if (exact < 0.5) CHECK(d == doctest::Approx(exact).epsilon(1e-6));
+    else CHECK((d >= 0.5 && d <= exact + 1e-9));
+  }
+  CHECK(field.surface_distance_at(Vector3d(5.0, 0.0, 1.0), 0.5) == 0.0);  // outside the box: nothing is known safe
 }
 
 TEST_CASE("invalid requests and configurations are refused with reasons") {

@@ -119,4 +119,27 @@ Eigen::Vector3d DistanceField::gradient_at(const Eigen::Vector3d& p_I) const {
   return g;
 }
 
+double DistanceField::surface_distance_at(const Eigen::Vector3d& p, double within_m) const {
+  const Eigen::Vector3i c = cell_of(p);
+  if ((c.array() < 0).any() || (c.array() >= dims_.array()).any()) return 0.0;
+  const double half_diagonal = 0.5 * std::sqrt(3.0) * resolution_m_;
+  const double bound = static_cast<double>(distance_m_[static_cast<std::size_t>(linear(c))]) - (p - cell_center(c)).norm() -
+                       half_diagonal;
+  if (bound >= within_m) return bound;
+  // Every cube nearer than within_m meets the box [p - within_m, p + within_m].
+  const Eigen::Vector3i lo = cell_of(p - Eigen::Vector3d::Constant(within_m)).cwiseMax(Eigen::Vector3i::Zero());
+  const Eigen::Vector3i hi = cell_of(p + Eigen::Vector3d::Constant(within_m)).cwiseMin(dims_ - Eigen::Vector3i::Ones());
+  const double half = 0.5 * resolution_m_;
+  double best2 = within_m * within_m;
+  for (int z = lo.z(); z <= hi.z(); ++z)
+    for (int y = lo.y(); y <= hi.y(); ++y)
+      for (int x = lo.x(); x <= hi.x(); ++x) {
+        const Eigen::Vector3i k(x, y, z);
+        if (distance_m_[static_cast<std::size_t>(linear(k))] != 0.0f) continue;
+        const Eigen::Vector3d outside = ((p - cell_center(k)).cwiseAbs().array() - half).max(0.0).matrix();
+        best2 = std::min(best2, outside.squaredNorm());
+      }
+  return std::sqrt(best2);
+}
+
 }  // namespace flockxr::map

@@ -38,6 +38,15 @@ class DistanceField {
     return distance_m_[static_cast<std::size_t>(linear(c))];
   }
 
+  /// Distance from `p_I` itself to the surface of the nearest occupied voxel (its cube) [m],
+  /// exact where it is below `within_m`; elsewhere a lower bound of it that is at least
+  /// `within_m`. 0 outside the box, as distance_at. A check "clearance >= r" with
+  /// within_m = r therefore holds at the point, not only at its voxel's centre. Cheap far from
+  /// obstacles (a bound from distance_at: the point is at most |p - centre| from its voxel's
+  /// centre, and every cube lies within half a voxel's diagonal of its own centre); near them
+  /// it scans the occupied cells within `within_m` of the point.
+  double surface_distance_at(const Eigen::Vector3d& p_I, double within_m) const;
+
   /// True when `p_I` lies inside the box.
   bool contains(const Eigen::Vector3d& p_I) const {
     const Eigen::Vector3i c = cell_of(p_I);

@@ -127,7 +127,7 @@ class Search {
     Node start;
     start.state = r_.start;
     if (c_.control == ControlOrder::kAcceleration) start.state.a.setZero();
-    start_clearance_ = clearance(r_.start.p);
+    start_clearance_ = exact_clearance(r_.start.p, c_.robot_radius_m);
     result.stats.start_in_collision = start_clearance_ < c_.robot_radius_m;
     nodes_.reserve(4096);
     nodes_.push_back(start);
@@ -162,7 +162,12 @@ class Search {
   }
 
  private:
+  /// The clearance J_c is charged on: from the centre of the voxel holding `p` (O(1), within
+  /// about a voxel of the exact one; J_c is a soft cost).
   double clearance(const Eigen::Vector3d& p) const { return field_.distance_at(p) - half_voxel_; }
+  /// The clearance the robot radius is checked against: from `p` itself to the nearest
+  /// occupied voxel's surface, exact below the radius, so the radius holds at every sample.
+  double exact_clearance(const Eigen::Vector3d& p, double within_m) const { return field_.surface_distance_at(p, within_m); }
 
   double heuristic(const State& s) const {
     const double t = min_time_to_goal(s.p, s.v, goal_, c_.goal_tolerance_m, c_.v_max_mps, c_.a_max_mps2);
@@ -199,14 +204,21 @@ class Search {
     const double length_bound = peaks.speed.norm() * m.duration_s;
     const int n = std::max(2, static_cast<int>(std::ceil(length_bound / sample_spacing_)));
     const double step = m.duration_s / n;
+    // The radius must hold between the samples too. Two samples at most `chord` apart whose
+    // clearance is at least hypot(r, chord / 2) keep r along the segment between them (the
+    // worst case is a cube's corner beside its middle: the distance to a cube is convex), and
+    // the path bows off that segment by at most |a| step^2 / 8.
+    const double chord = length_bound / n;
+    const double bow = peaks.accel.norm() * step * step / 8.0;
+    const double required = std::hypot(c_.robot_radius_m + bow, 0.5 * chord);
     for (int i = 1; i <= n; ++i) {
       const Eigen::Vector3d p = i == n ? end_p : m.position_at(i * step);
       // The reach ball lies inside the field's box, so distance_at needs no second check.
       if (!inside(p)) return false;
-      const double d = clearance(p);
+      const double exact = exact_clearance(p, required);
       // From a start inside the radius, the first primitive may only move away.
-      if (d < c_.robot_radius_m && !(first && d >= start_clearance_ - 1e-9)) return false;
-      proximity += proximity_(d) * step;
+      if (exact < required && !(first && exact >= start_clearance_ - 1e-9)) return false;
+      proximity += proximity_(clearance(p)) * step;
     }
     return true;
   }

@@ -52,10 +52,14 @@ void TeamController::hold_separation(std::size_t i, std::span<const AgentState> 
   limits_.clear();
   bool binds = false;
   const Eigen::Vector3d after = me.v + accelerations_[i] * dt;
+  // Beyond a stop from the fastest approach a command can make, a neighbour's limit cannot bind.
+  const double fastest = c.max_speed_mps + c.max_accel_mps2 * dt;
+  const double reach = floor + fastest * fastest / c.standoff_brake_mps2;
   grid_.for_each_neighbor(i, c.interaction_radius_m, [&](std::size_t j) {
     // The nearer of the two pairs, commands or drones: the floor holds for both.
     const Eigen::Vector3d between = commands_[j].p - me.p;
     const double distance = std::min(between.norm(), (agents[j].p - agents[i].p).norm());
+    if (distance >= reach) return;
     Eigen::Vector3d toward = between.norm() > 1e-9 ? Eigen::Vector3d(between.normalized())
                                                    : Eigen::Vector3d((agents[j].p - agents[i].p).normalized());
     if (!toward.allFinite()) return;  // two drones at one point: no direction to keep apart along

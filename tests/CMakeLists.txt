@@ -285,6 +285,14 @@ add_test(NAME "study: shared control reaches the goal on every class of a small 
 set_tests_properties("study: shared control reaches the goal on every class of a small scene family and no run collides"
                      PROPERTIES TIMEOUT 600)
 
+# flockxr-study --scenario FILE: a user's own scene (derived from paper.yaml, no script) in every
+# condition, 2 seeds, and the family's report on it (about 15-30 s on 2 cores).
+add_test(NAME "study: a scenario's own scene is flown in every condition and reported as a family is"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study/study_own_scene_test.sh $<TARGET_FILE:flockxr-study>
+                 ${PROJECT_SOURCE_DIR}/deploy/scenarios)
+set_tests_properties("study: a scenario's own scene is flown in every condition and reported as a family is"
+                     PROPERTIES TIMEOUT 300)
+
 # libFuzzer targets, in their own build (scripts/fuzz.sh configures build-fuzz/ with clang).
 if(FLOCKXR_BUILD_FUZZERS)
   add_subdirectory(fuzz)

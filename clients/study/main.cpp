@@ -1,5 +1,6 @@
-// flockxr-study: the paper's claim tested on a seeded family of scenes, and the sensitivity
-// of the paper's scene to the operator, the gains, rho_usr, F_s, the gap and the perception.
+// flockxr-study: the paper's claim tested on a seeded family of scenes or on a scenario file's
+// own scene, and the sensitivity of the paper's scene to the operator, the gains, rho_usr, F_s,
+// the gap and the perception.
 #include "sensitivity.hpp"
 #include "study_report.hpp"
 #include "study_runner.hpp"
@@ -76,7 +77,7 @@ int check(const std::vector<study::RunResult>& runs, double min_success) {
                 "%zu with a drone-to-drone near collision\n",
                 experiment::to_string(c), reached, n, 100.0 * static_cast<double>(reached) / static_cast<double>(n), collided,
                 inside, near);
-    for (const auto k : sim::kSceneClasses) {
+    for (const auto k : sim::kReportedClasses) {
       std::size_t kn = 0, kr = 0;
       for (const auto& r : runs)
         if (r.condition == c && r.kind == k) ++kn, kr += r.metrics.reached_goal > 0.5;
@@ -163,7 +164,9 @@ int main(int argc, char** argv) {
   double min_success = 0.0;
   std::string paired_runs;
   app.add_option("--out", out_dir, "Directory for the report (required unless --paired-runs)");
-  app.add_option("--scenario", scenario_path, "Base scenario: every parameter, the team and the operator's script")
+  app.add_option("--scenario", scenario_path,
+                 "Base scenario: every parameter, the team and the operator's script; alone (without --family and "
+                 "--sensitivity), its own world, start and goal are flown in every condition")
       ->capture_default_str();
   app.add_option("--family", scenes, "Scenes of the family to fly (0: none)")->check(CLI::Range(0, 1000));
   app.add_option("--seeds", seeds, "Seeds per scene and condition")->check(CLI::Range(1, 100))->capture_default_str();
@@ -191,8 +194,14 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (!paired_runs.empty()) return paired_experiment_runs(paired_runs);
-  if (scenes == 0 && !sensitivity) {
-    std::cerr << "flockxr-study: nothing to do: give --family N and/or --sensitivity\n";
+  // Without a family or the sensitivity table, the scenario's own scene is flown.
+  const bool own_scene = scenes == 0 && !sensitivity && app.count("--scenario") > 0;
+  if (scenes == 0 && !sensitivity && !own_scene) {
+    std::cerr << "flockxr-study: nothing to do: give --scenario FILE (its own scene), --family N and/or --sensitivity\n";
+    return 2;
+  }
+  if (own_scene && (held_out >= 0 || only_scene >= 0)) {
+    std::cerr << "flockxr-study: --held-out and --scene are for a family (--family N)\n";
     return 2;
   }
   if (out_dir.empty()) {
@@ -300,6 +309,25 @@ int main(int argc, char** argv) {
       }
       std::printf("wrote %s/families.md (both families side by side)\n", out_dir.c_str());
     }
+  }
+  if (own_scene) {
+    // The scenario's own world, start and goal, the operator model in every condition (its
+    // script's parameters, never its steps): the family's jobs, runner and report on one scene.
+    const std::vector<sim::Scene> flown{study::scene_of(base)};
+    const auto person = study::operator_model(base);
+    std::vector<study::Job> list;
+    for (int seed = 1; seed <= seeds; ++seed)
+      for (const auto c : study::kConditions)
+        list.push_back({"scene", flown.front(), base, person, c, static_cast<unsigned>(seed), false, ""});
+    name_traces(list, out_dir);
+    const auto runs = study::fly_all(list, jobs, base.name.empty() ? std::string("own scene") : base.name);
+    if (trace_errors(runs)) return 1;
+    if (auto e = study::write_family_report(out_dir, flown, runs, command, 1); !e.empty()) {
+      std::cerr << "flockxr-study: " << e << "\n";
+      return 1;
+    }
+    status = check(runs, min_success);
+    std::printf("wrote %s/table.md, table.csv, runs.csv, success.svg, scenes.svg, paired_*.svg\n", out_dir.c_str());
   }
   if (sensitivity) {
     const auto variants = study::paper_variants();

@@ -70,13 +70,21 @@ bool counts_for(std::size_t metric, const Pair& pair) {
   return !censored || (pair.baseline->metrics.reached_goal > 0.5 && pair.shared->metrics.reached_goal > 0.5);
 }
 
+bool one_scene(const std::vector<Pair>& pairs) {
+  if (pairs.empty()) return false;
+  for (const Pair& p : pairs)
+    if (p.shared->scene != pairs.front().shared->scene) return false;
+  return true;
+}
+
 Interval paired_difference(const std::vector<Pair>& pairs, std::size_t metric, unsigned bootstrap_seed) {
   std::vector<double> d;
   std::vector<std::size_t> cluster;
+  const bool by_seed = one_scene(pairs);
   for (const Pair& p : pairs) {
     if (!counts_for(metric, p)) continue;
     d.push_back(experiment::values(p.shared->metrics)[metric] - experiment::values(p.baseline->metrics)[metric]);
-    cluster.push_back(p.shared->scene);
+    cluster.push_back(by_seed ? p.shared->seed : p.shared->scene);
   }
   return bootstrap_mean(d, cluster, bootstrap_seed + static_cast<unsigned>(metric));
 }
@@ -105,8 +113,9 @@ namespace {
 constexpr const char* kLabels[7] = {"distance traveled [m]", "time to goal [s]", "mean velocity [m/s]",
                                     "min. distance to obstacles [m]", "min. distance inter-agent [m]",
                                     "mean user force [N]", "reached the goal"};
-const char* kClassColour[8] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd",
-                               "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22"};
+/// One colour per class of sim::kReportedClasses.
+const char* kClassColour[sim::kReportedClasses.size()] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#8c564b",
+                                                          "#e377c2", "#7f7f7f", "#bcbd22", "#ff7f0e"};
 /// One colour per condition in every plot: baseline, shared, autonomous.
 const char* kConditionColour[3] = {"#1f77b4", "#d62728", "#17becf"};
 
@@ -115,8 +124,23 @@ std::size_t condition_index(Condition c) {
 }
 
 std::size_t class_index(sim::SceneClass c) {
-  return static_cast<std::size_t>(std::find(sim::kSceneClasses.begin(), sim::kSceneClasses.end(), c) -
-                                  sim::kSceneClasses.begin());
+  return static_cast<std::size_t>(std::find(sim::kReportedClasses.begin(), sim::kReportedClasses.end(), c) -
+                                  sim::kReportedClasses.begin());
+}
+
+/// The classes a report shows for `kinds`: every drawn class when any is drawn (a family),
+/// and the own scene's when any is a scenario's own.
+std::vector<sim::SceneClass> shown_classes(const std::vector<sim::SceneClass>& kinds) {
+  std::vector<sim::SceneClass> shown;
+  const auto own = [](sim::SceneClass k) { return k == sim::SceneClass::kOwnScene; };
+  if (!std::all_of(kinds.begin(), kinds.end(), own)) shown.assign(sim::kSceneClasses.begin(), sim::kSceneClasses.end());
+  if (std::any_of(kinds.begin(), kinds.end(), own)) shown.push_back(sim::SceneClass::kOwnScene);
+  return shown;
+}
+std::vector<sim::SceneClass> shown_classes(const std::vector<RunResult>& runs) {
+  std::vector<sim::SceneClass> kinds;
+  for (const RunResult& r : runs) kinds.push_back(r.kind);
+  return shown_classes(kinds);
 }
 
 /// Mean and sample standard deviation of one metric over a condition's runs (censored
@@ -188,7 +212,9 @@ std::string write_paired_plots(const std::string& dir, const std::vector<Pair>& 
       panel.dot(Eigen::Vector2d(experiment::values(p.baseline->metrics)[m], experiment::values(p.shared->metrics)[m]),
                 kClassColour[class_index(p.shared->kind)]);
     }
-    for (std::size_t c = 0; c < sim::kSceneClassCount; ++c) panel.legend(sim::to_string(sim::kSceneClasses[c]), kClassColour[c]);
+    std::vector<sim::SceneClass> kinds;
+    for (const Pair& p : pairs) kinds.push_back(p.shared->kind);
+    for (const auto k : shown_classes(kinds)) panel.legend(sim::to_string(k), kClassColour[class_index(k)]);
     const std::string path = dir + "/paired_" + kMetricNames[m] + ".svg";
     if (!fig.write(path)) return "cannot write " + path;
   }
@@ -198,16 +224,17 @@ std::string write_paired_plots(const std::string& dir, const std::vector<Pair>& 
 /// success.svg: per scene class the share of runs that reached the goal in each condition, a
 /// bar with its 95 % Wilson interval.
 std::string write_success_plot(const std::string& dir, const std::vector<RunResult>& runs) {
-  const double classes = static_cast<double>(sim::kSceneClassCount);
+  const auto shown = shown_classes(runs);
+  const double classes = static_cast<double>(shown.size());
   plot::Figure fig(900, 420, "Reached the goal per scene class: baseline (blue), shared (red), autonomous (teal)");
   auto& panel = fig.add(plot::Panel(70, 50, 780, 300, "bars: share of runs; whiskers: 95 % Wilson interval",
                                     Eigen::Vector2d(0.0, classes), Eigen::Vector2d(0.0, 1.05), "scene class (in order)",
                                     "reached the goal"));
-  for (std::size_t k = 0; k < sim::kSceneClassCount; ++k) {
+  for (std::size_t k = 0; k < shown.size(); ++k) {
     for (std::size_t c = 0; c < kConditions.size(); ++c) {
       std::size_t n = 0, reached = 0;
       for (const RunResult& r : runs)
-        if (r.kind == sim::kSceneClasses[k] && r.condition == kConditions[c]) ++n, reached += r.metrics.reached_goal > 0.5;
+        if (r.kind == shown[k] && r.condition == kConditions[c]) ++n, reached += r.metrics.reached_goal > 0.5;
       if (n == 0) continue;
       const auto w = wilson_interval(reached, n);
       const double x0 = static_cast<double>(k) + 0.12 + 0.26 * static_cast<double>(c), x1 = x0 + 0.22, mid = 0.5 * (x0 + x1);
@@ -215,8 +242,8 @@ std::string write_success_plot(const std::string& dir, const std::vector<RunResu
       panel.polyline({Eigen::Vector2d(mid, w.lo), Eigen::Vector2d(mid, w.hi)}, "#000000", 1.0);
     }
   }
-  for (std::size_t k = 0; k < sim::kSceneClassCount; ++k)
-    panel.legend(std::to_string(k) + ": " + sim::to_string(sim::kSceneClasses[k]), kClassColour[k]);
+  for (std::size_t k = 0; k < shown.size(); ++k)
+    panel.legend(std::to_string(k) + ": " + sim::to_string(shown[k]), kClassColour[class_index(shown[k])]);
   const std::string path = dir + "/success.svg";
   return fig.write(path) ? "" : "cannot write " + path;
 }
@@ -289,7 +316,7 @@ std::string write_family_report(const std::string& dir, const std::vector<sim::S
     std::vector<Pair> pairs;
   };
   std::vector<Scope> scopes{{"all", pairs}};
-  for (const auto c : sim::kSceneClasses) {
+  for (const auto c : shown_classes(runs)) {
     Scope s{sim::to_string(c), {}};
     for (const Pair& p : pairs)
       if (p.shared->kind == c) s.pairs.push_back(p);
@@ -328,8 +355,17 @@ std::string write_family_report(const std::string& dir, const std::vector<sim::S
   std::ostringstream md;
   ConditionSummary sums[kConditions.size()];
   for (std::size_t c = 0; c < kConditions.size(); ++c) sums[c] = summarize(by_condition[c]);
-  md << "# Scene family study\n\n`" << command << "`\n\n" << scenes.size() << " scenes, " << pairs.size()
-     << " pairs of runs (baseline: J_usr off; shared: J_usr on; the same scene, operator model and seed), and the "
+  const bool own = !scenes.empty() && std::all_of(scenes.begin(), scenes.end(), [](const sim::Scene& s) {
+    return s.kind == sim::SceneClass::kOwnScene;
+  });
+  if (own)
+    md << "# A scenario's own scene\n\n`" << command << "`\n\nScene: " << scenes.front().description
+       << " (its world, start and goal), flown by the operator model in every condition; " << pairs.size()
+       << " pairs of runs";
+  else
+    md << "# Scene family study\n\n`" << command << "`\n\n" << scenes.size() << " scenes, " << pairs.size()
+       << " pairs of runs";
+  md << " (baseline: J_usr off; shared: J_usr on; the same scene, operator model and seed), and the "
         "autonomous team (no operator, F_usr = 0) on the same scenes and seeds.\n"
      << "Collision: a drone centre closer than " << fmt(kCollisionDistanceM, 2)
      << " m to the true surface. Near collision: two drone centres closer than the scenario's floor, "
@@ -368,7 +404,7 @@ std::string write_family_report(const std::string& dir, const std::vector<sim::S
         "true route.\n\n| class | condition | reached [95 % Wilson] | time to goal [s] | mean user force [N] | "
         "min. obstacle [m] | min. inter-agent [m] | closest [m] | collisions | led [s] |\n"
         "|---|---|---|---|---|---|---|---|---|---|\n";
-  for (const auto k : sim::kSceneClasses)
+  for (const auto k : sim::kReportedClasses)
     for (std::size_t c = 0; c < kConditions.size(); ++c) {
       std::vector<const RunResult*> in;
       for (const RunResult* r : by_condition[c])
@@ -384,7 +420,7 @@ std::string write_family_report(const std::string& dir, const std::vector<sim::S
          << sk.collided << " | " << (kConditions[c] == Condition::kAutonomous ? std::string("-") : fmt(led, 1)) << " |\n";
     }
   md << "\n## Paired differences, shared minus baseline: mean [95 % bootstrap interval]\n\n"
-     << "Scenes resampled with replacement (2000 resamples, seed " << bootstrap_seed
+     << (one_scene(pairs) ? "Seeds" : "Scenes") << " resampled with replacement (2000 resamples, seed " << bootstrap_seed
      << "); distance, time and velocity over the pairs where both reached the goal, the rest over every pair. "
      << "`routes_differ`: the two barycentre paths were more than " << fmt(kDifferentRouteM, 1)
      << " m apart somewhere (they went different ways).\n\n| metric |";

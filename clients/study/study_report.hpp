@@ -35,11 +35,15 @@ std::vector<Pair> pair_runs(const std::vector<RunResult>& runs);
 /// are cut at the time-out); the rest over every pair.
 bool counts_for(std::size_t metric, const Pair& pair);
 
+/// True when every pair is of one scene (a scenario's own scene, or --scene N).
+bool one_scene(const std::vector<Pair>& pairs);
+
 /// Mean paired difference shared - baseline of `metric` over `pairs` with its 95 % bootstrap
-/// interval, resampling scenes (seed `bootstrap_seed`).
+/// interval, resampling scenes, or seeds when every pair is of one scene (seed `bootstrap_seed`).
 Interval paired_difference(const std::vector<Pair>& pairs, std::size_t metric, unsigned bootstrap_seed);
 
-/// Writes the family study's report into `dir`: runs.csv (every run), table.csv and
+/// Writes the family study's report into `dir` (or, when every scene is a scenario's own, the
+/// same report on that one scene): runs.csv (every run), table.csv and
 /// table.md (per condition; per scene class and condition the success rate with its 95 %
 /// Wilson interval, time, pull and Table II; paired differences shared - baseline with 95 %
 /// bootstrap intervals overall, per scene class and by route; per scene), success.svg (the

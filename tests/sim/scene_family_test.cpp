@@ -174,6 +174,7 @@ TEST_CASE("every scene of a family is of its class, within its ranges, clear at 
         CHECK((boxes[0].min.y() < s.area_min.y()) != (boxes[0].max.y() > s.area_max.y()));
         break;
       }
+      case SceneClass::kOwnScene: FAIL("a family never draws a scenario's own scene"); break;
     }
     // The classes that defeat a local planner block the straight line with the planner's clearance.
     if (s.kind == SceneClass::kPocket || s.kind == SceneClass::kWideWall || s.kind == SceneClass::kDeadEnd ||

@@ -20,6 +20,7 @@ const char* to_string(SceneClass c) {
     case SceneClass::kWideWall: return "wide_wall";
     case SceneClass::kDeadEnd: return "dead_end";
     case SceneClass::kSBend: return "s_bend";
+    case SceneClass::kOwnScene: return "own_scene";
   }
   return "unknown";
 }
@@ -246,6 +247,7 @@ std::optional<Scene> draw_scene(std::size_t index, unsigned family_seed, const S
       case SceneClass::kWideWall: layout = wide_wall(d, line, config, lo_y, hi_y); break;
       case SceneClass::kDeadEnd: layout = dead_end(d, line, config, lo_y, hi_y); break;
       case SceneClass::kSBend: layout = s_bend(d, line, config, lo_y, hi_y); break;
+      case SceneClass::kOwnScene: break;  // never drawn: kSceneClasses does not hold it
     }
     scene.world = World(std::move(layout.boxes), std::move(layout.cylinders), true);
     scene.description = std::move(layout.description);

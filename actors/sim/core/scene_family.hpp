@@ -24,12 +24,17 @@ enum class SceneClass {
   kWideWall,      ///< a wall across the way, its end farther than the planning horizon off the line
   kDeadEnd,       ///< two corridors through a barrier: the one on the line is closed at its far end
   kSBend,         ///< two offset walls, the first open on one side, the second on the other
+  kOwnScene,      ///< a scenario file's own world, start and goal (flockxr-study --scenario); never drawn
 };
 inline constexpr std::array<SceneClass, 8> kSceneClasses = {
     SceneClass::kTwoColumns, SceneClass::kColumnRow, SceneClass::kDoorway, SceneClass::kClutter,
     SceneClass::kPocket,     SceneClass::kWideWall,  SceneClass::kDeadEnd, SceneClass::kSBend};
 /// How many classes there are: scene i of a family is of class kSceneClasses[i % kSceneClassCount].
 inline constexpr std::size_t kSceneClassCount = kSceneClasses.size();
+/// Every class a report names, in order: the drawn classes, then a scenario's own scene.
+inline constexpr std::array<SceneClass, kSceneClassCount + 1> kReportedClasses = {
+    SceneClass::kTwoColumns, SceneClass::kColumnRow, SceneClass::kDoorway, SceneClass::kClutter, SceneClass::kPocket,
+    SceneClass::kWideWall,   SceneClass::kDeadEnd,   SceneClass::kSBend,   SceneClass::kOwnScene};
 const char* to_string(SceneClass c);
 
 /// What a family draws from; the defaults are the paper's team and planner.

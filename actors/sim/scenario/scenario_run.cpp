@@ -21,6 +21,7 @@ Eigen::Vector3d formation_centre(const Scenario& scenario) {
 
 Scene scene_of(const Scenario& scenario) {
   Scene scene;
+  scene.kind = SceneClass::kOwnScene;
   scene.world = scenario.world;
   scene.start = formation_centre(scenario);
   scene.goal = scenario.goal;

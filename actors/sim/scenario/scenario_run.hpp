@@ -25,7 +25,7 @@ Eigen::Vector3d formation_centre(const Scenario& scenario);
 
 /// A scenario file's own scene (its world, the formation's centre as start, its goal, the
 /// route area around them) as a scene of the family, so that the operator model and the
-/// study's report treat it like any other: class two columns, index 0.
+/// study's report treat it like any other: class kOwnScene, index 0.
 Scene scene_of(const Scenario& scenario);
 
 /// The operator model's parameters from a scenario, the same in every condition: its

@@ -1,7 +1,10 @@
-// docs/SCENARIOS.md lists every key the scenario loader reads, under its section: each section
+// docs/SCENARIOS.md lists every key the scenario loader reads, under its section (each section
 // is given an unknown key, and the valid keys its error lists must all be rows of the page's
-// table for that section.
+// table for that section), and the example of a room of one's own is what the page says.
+#include "sim/core/plan_following_operator.hpp"
+#include "sim/core/scripted_operator.hpp"
 #include "sim/scenario/scenario.hpp"
+#include "sim/scenario/scenario_run.hpp"
 
 #include <doctest/doctest.h>
 
@@ -83,4 +86,28 @@ TEST_CASE("docs/SCENARIOS.md documents every key of every section the scenario l
       CHECK_MESSAGE(documented.find("`" + key + "`") != std::string::npos,
                     "docs/SCENARIOS.md does not document " << section << " " << key);
   }
+}
+
+TEST_CASE("room.yaml shows every kind of shape and, without a script, is flown by the operator model") {
+  const auto r = flockxr::sim::load_scenario(FLOCKXR_SOURCE_DIR "/deploy/scenarios/room.yaml");
+  REQUIRE_MESSAGE(r.scenario.has_value(), r.error);
+  const auto& room = *r.scenario;
+  CHECK(room.name == "room");
+  CHECK(room.world.has_floor());
+  CHECK(room.world.boxes().size() >= 2);
+  REQUIRE(room.world.cylinders().size() >= 2);
+  bool hangs = false;
+  for (const auto& c : room.world.cylinders()) hangs |= c.z_min_m > 0.0;
+  CHECK(hangs);
+  CHECK_FALSE(flockxr::sim::has_operator_script(room));
+  const auto person = flockxr::sim::scenario_operator(room);
+  CHECK(dynamic_cast<const flockxr::sim::PlanFollowingOperator*>(person.get()) != nullptr);
+  const auto scene = flockxr::sim::scene_of(room);
+  CHECK(scene.kind == flockxr::sim::SceneClass::kOwnScene);
+  CHECK(scene.goal == room.goal);
+  // paper.yaml keeps its script, and its tuned parameters reach room.yaml through base:.
+  const auto paper = flockxr::sim::load_scenario(FLOCKXR_SOURCE_DIR "/deploy/scenarios/paper.yaml");
+  REQUIRE(paper.scenario.has_value());
+  CHECK(dynamic_cast<const flockxr::sim::ScriptedOperator*>(flockxr::sim::scenario_operator(*paper.scenario).get()) != nullptr);
+  CHECK(room.planner.v_max_mps == paper.scenario->planner.v_max_mps);
 }

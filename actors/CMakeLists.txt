@@ -23,6 +23,7 @@ flockxr_find_caf()
 add_library(flockxr_actors
   common/message_types.cpp
   session/session_actor.cpp
+  session/member_gateway.cpp
   map/map_actor.cpp
   planner/planner_actor.cpp
   drone/sim_drone_actor.cpp
@@ -31,4 +32,4 @@ add_library(flockxr_actors
 add_library(flockxr::actors ALIAS flockxr_actors)
 target_include_directories(flockxr_actors PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(flockxr_actors PUBLIC flockxr::session flockxr::protocol flockxr::team flockxr::map
-  flockxr::planner flockxr::sim flockxr::scenario flockxr::drone caf::core PRIVATE flockxr::log flockxr::options)
+  flockxr::planner flockxr::sim flockxr::scenario flockxr::drone flockxr::member_link caf::core PRIVATE flockxr::log flockxr::options)

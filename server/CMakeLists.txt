@@ -30,20 +30,27 @@ add_library(flockxr_embedded embedded/embedded_session.cpp)
 target_include_directories(flockxr_embedded PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(flockxr_embedded PUBLIC flockxr::actors flockxr::recording PRIVATE flockxr::options)
 
-# HTTP + WebSocket with Boost.Beast (headers only; kept in one translation unit).
+# The seam between the transport and the member gateways (net/member_link.hpp): header only.
+add_library(flockxr_member_link INTERFACE)
+add_library(flockxr::member_link ALIAS flockxr_member_link)
+target_include_directories(flockxr_member_link INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(flockxr_member_link INTERFACE flockxr::protocol)
+
+# HTTP + WebSocket with Boost.Beast (headers only; kept in one translation unit). Knows no
+# actors: each connection's messages go to a MemberLink (main.cpp gives the member gateways).
 find_package(Boost 1.81 REQUIRED)
 find_package(OpenSSL REQUIRED)
 add_library(flockxr_net net/ws_server.cpp net/frame_queue.cpp net/tls_context.cpp net/http_routes.cpp net/log.cpp
   net/connection_limits.cpp net/web_security.cpp net/read_boundary.cpp net/client_address.cpp)
 target_include_directories(flockxr_net PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(flockxr_net PUBLIC flockxr::actors flockxr::log Boost::headers OpenSSL::SSL OpenSSL::Crypto
-  PRIVATE flockxr::options)
+target_link_libraries(flockxr_net PUBLIC flockxr::member_link flockxr::protocol flockxr::log Boost::headers OpenSSL::SSL
+  OpenSSL::Crypto PRIVATE flockxr::options)
 
 # The server's configuration file (YAML).
 find_package(yaml-cpp REQUIRED)
 add_library(flockxr_server_config config/server_config.cpp config/scenario_text.cpp)
 target_include_directories(flockxr_server_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(flockxr_server_config PUBLIC flockxr_net flockxr::scenario flockxr::drone flockxr::recording
+target_link_libraries(flockxr_server_config PUBLIC flockxr_net flockxr::actors flockxr::scenario flockxr::drone flockxr::recording
   PRIVATE yaml-cpp flockxr::options)
 
 # The DDS drone link.

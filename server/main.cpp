@@ -10,6 +10,7 @@
 #include "embedded/embedded_session.hpp"
 #include "embedded/recording_tap.hpp"
 #include "net/ws_server.hpp"
+#include "session/member_gateway.hpp"
 #include "mcap/recover.hpp"
 #include "protocol/codec.hpp"
 #include "recording/session_recorder.hpp"
@@ -54,7 +55,8 @@ int serve_replays(caf::actor_system& system, const flockxr::server::ServerConfig
     log::error("replay", "--replay " + replays.error().reason);
     return 1;
   }
-  server::WsServer web(system, *replays, config.net);
+  server::WsServer web(actors::session_names(*replays),
+                       actors::member_gateways(system, {*replays, config.net.max_refused_hellos}), config.net);
   const auto started = web.start();
   const auto stop_replays = [&] {
     for (const auto& [name, actor] : *replays) caf::anon_send_exit(actor, caf::exit_reason::user_shutdown);
@@ -276,7 +278,8 @@ int main(int argc, char** argv) {
     link->start();
   }
 
-  server::WsServer web(system, by_name, config.net);
+  server::WsServer web(actors::session_names(by_name), actors::member_gateways(system, {by_name, config.net.max_refused_hellos}),
+                       config.net);
   const auto started = web.start();
   if (const auto* why = std::get_if<std::string>(&started)) {
     log::error("net", *why);

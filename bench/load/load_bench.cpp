@@ -18,6 +18,7 @@
 #include "mcap/reader.hpp"
 #include "recording/session_recorder.hpp"
 #include "net/ws_server.hpp"
+#include "session/member_gateway.hpp"
 #include "protocol/codec.hpp"
 #include "sim/scenario/scenario.hpp"
 #include "ws_client.hpp"
@@ -207,7 +208,9 @@ int main(int argc, char** argv) {
   const auto actors = server::spawn_embedded_session(system, sc, session);
   server::NetConfig net;
   net.port = 0;
-  server::WsServer web(system, {{"paper", actors.session}}, net);
+  const std::map<std::string, caf::actor> sessions{{"paper", actors.session}};
+  server::WsServer web(flockxr::actors::session_names(sessions),
+                       flockxr::actors::member_gateways(system, {sessions, net.max_refused_hellos}), net);
   const auto started = web.start();
   if (!std::holds_alternative<unsigned short>(started)) {
     std::fprintf(stderr, "flockxr-load: %s\n", std::get<std::string>(started).c_str());

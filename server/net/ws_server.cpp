@@ -1,10 +1,10 @@
 #include "net/ws_server.hpp"
 
-#include "common/messages.hpp"
 #include "net/connection_limits.hpp"
 #include "net/frame_queue.hpp"
 #include "net/http_routes.hpp"
 #include "net/log.hpp"
+#include "net/member_link.hpp"
 #include "net/observed_stream.hpp"
 #include "net/tls_context.hpp"
 #include "net/web_security.hpp"
@@ -25,8 +25,6 @@
 #include <span>
 #include <sstream>
 #include <thread>
-
-CAF_ALLOW_UNSAFE_MESSAGE_TYPE(flockxr::protocol::ClientMessage)
 
 namespace flockxr::server {
 namespace {
@@ -87,10 +85,7 @@ websocket::close_code close_code_of(protocol::ErrorCode code) {
   }
 }
 
-using inbound_atom = caf::atom_constant<caf::atom("inbound")>;  ///< (inbound, ClientMessage) from the socket
-using closed_atom = caf::atom_constant<caf::atom("closed")>;    ///< the socket closed
-
-/// What the connection actor and the server know of a WebSocket connection, plain or TLS.
+/// What the server and a connection's ClientSocket know of a WebSocket connection, plain or TLS.
 class Connection {
  public:
   virtual ~Connection() = default;
@@ -100,7 +95,7 @@ class Connection {
   virtual void close_with(protocol::ErrorCode code, const std::string& reason) = 0;
   /// The member joined its session: the hello deadline is off (io thread only).
   virtual void joined() = 0;
-  /// After the io thread stopped: lets the connection actor go (it would wait forever).
+  /// After the io thread stopped: tells the member link that the connection is gone.
   virtual void abandon() = 0;
 };
 
@@ -113,12 +108,11 @@ class IoContext : public asio::io_context {
   using asio::io_context::shutdown;
 };
 
-/// Shared by the io thread and the connection actors.
+/// Shared by the io thread and the connections' ClientSockets.
 struct Shared {
   IoContext ioc;
   NetConfig config;
-  caf::actor_system* system = nullptr;
-  std::map<std::string, caf::actor> sessions;
+  MemberLinkFactory links;
   WebContent web;
   std::mutex mutex;
   std::set<std::shared_ptr<Connection>> connections;
@@ -139,8 +133,8 @@ FrameClass class_of(protocol::ServerMessage m) {
 }
 
 /// One browser's WebSocket over `Stream` (TCP, or TLS over TCP): reads client frames,
-/// validates them at the edge and hands them to its connection actor; writes the frames the
-/// actor sends, one write at a time.
+/// validates them at the edge and hands them to its member link; writes the frames the link's
+/// side sends, one write at a time.
 template <class Stream>
 class WsConnection : public Connection, public std::enable_shared_from_this<WsConnection<Stream>> {
  public:
@@ -161,12 +155,12 @@ class WsConnection : public Connection, public std::enable_shared_from_this<WsCo
   void send(const protocol::Frame& frame) override;
   void close_with(protocol::ErrorCode code, const std::string& reason) override;
   void joined() override;
-  void attach(caf::actor actor) { actor_ = std::move(actor); }
+  void attach(std::unique_ptr<MemberLink> link) { link_ = std::move(link); }
   void abandon() override {
     if (finished_) return;
     finished_ = true;
     shared_->limits.release(address_);
-    if (actor_) caf::anon_send(actor_, closed_atom::value);
+    if (link_) link_->on_closed();
   }
 
  private:
@@ -193,7 +187,7 @@ class WsConnection : public Connection, public std::enable_shared_from_this<WsCo
   bool writing_ = false;
   bool closing_ = false;
   bool finished_ = false;
-  caf::actor actor_;
+  std::unique_ptr<MemberLink> link_;
   std::size_t refusals_ = 0;
   double tokens_ = 0.0;
   std::chrono::steady_clock::time_point last_refill_ = std::chrono::steady_clock::now();
@@ -201,84 +195,32 @@ class WsConnection : public Connection, public std::enable_shared_from_this<WsCo
   websocket::close_reason close_reason_;
 };
 
-/// The connection actor: one per socket. Joins the session on Hello and forwards the member's
-/// commands with its member id; everything the session sends goes back to the socket.
-caf::behavior connection_actor(caf::event_based_actor* self, std::weak_ptr<Connection> socket,
-                               std::shared_ptr<Shared> shared) {
-  auto member = std::make_shared<session::MemberId>(0);
-  auto joined = std::make_shared<caf::actor>();
-  auto refused_hellos = std::make_shared<std::size_t>(0);
-  // A wrong token, role or session counts; at the limit the connection is closed with the reason.
-  auto hello_refused = [socket, shared, refused_hellos] {
-    if (++*refused_hellos < shared->config.max_refused_hellos) return;
-    const std::string reason = std::to_string(*refused_hellos) + " hellos refused on this connection";
-    asio::post(shared->ioc, [socket, reason] {
-      if (auto s = socket.lock()) s->close_with(protocol::ErrorCode::kUnauthorized, reason);
+/// A connection as its member link writes to it: each call posts to the io thread and finds
+/// the connection there, if it is still open.
+class PostingSocket final : public ClientSocket {
+ public:
+  PostingSocket(std::shared_ptr<Shared> shared, std::weak_ptr<Connection> connection)
+      : shared_(std::move(shared)), connection_(std::move(connection)) {}
+  void send(protocol::Frame frame) override {
+    asio::post(shared_->ioc, [c = connection_, frame = std::move(frame)] {
+      if (auto s = c.lock()) s->send(frame);
     });
-  };
-  auto to_socket = [socket, shared](protocol::Frame frame) {
-    asio::post(shared->ioc, [socket, frame = std::move(frame)] {
-      if (auto s = socket.lock()) s->send(frame);
+  }
+  void close_with(protocol::ErrorCode code, std::string reason) override {
+    asio::post(shared_->ioc, [c = connection_, code, reason = std::move(reason)] {
+      if (auto s = c.lock()) s->close_with(code, reason);
     });
-  };
-  auto refuse = [to_socket](protocol::ErrorCode code, std::string reason) {
-    to_socket(protocol::encode_error({code, std::move(reason)}));
-  };
-  return {
-      [=](actors::frame_atom, const protocol::Frame& frame) { to_socket(frame); },
-      [=](inbound_atom, const protocol::ClientMessage& message) {
-        std::visit(
-            [&](const auto& m) {
-              using T = std::decay_t<decltype(m)>;
-              if constexpr (std::is_same_v<T, protocol::Hello>) {
-                if (*member != 0) return refuse(protocol::ErrorCode::kInvalidValue, "already joined");
-                const auto found = shared->sessions.find(m.session);
-                if (found == shared->sessions.end()) {
-                  refuse(protocol::ErrorCode::kUnauthorized, "no session named '" + m.session + "'");
-                  return hello_refused();
-                }
-                const caf::actor target = found->second;
-                // await, not then: later frames of this client wait until the join is answered,
-                // so a take_control sent right after the hello is never refused as "not joined".
-                self->request(target, std::chrono::seconds(5), actors::join_atom::value, caf::actor_cast<caf::actor>(self), m)
-                    .await(
-                        [=](session::MemberId id) {
-                          *member = id;
-                          if (id == 0) return hello_refused();
-                          *joined = target;
-                          asio::post(shared->ioc, [socket] {
-                            if (auto s = socket.lock()) s->joined();
-                          });
-                        },
-                        [=](caf::error&) { refuse(protocol::ErrorCode::kInternal, "the session did not answer"); });
-              } else if constexpr (std::is_same_v<T, protocol::Ping>) {
-                const double now = std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-                to_socket(protocol::encode_pong({m.nonce, m.client_time_s, now}));
-              } else if (*member == 0) {
-                refuse(protocol::ErrorCode::kUnauthorized, "join the session with hello first");
-              } else if constexpr (std::is_same_v<T, protocol::TakeControl>) {
-                self->send(*joined, actors::control_atom::value, *member, m);
-              } else if constexpr (std::is_same_v<T, protocol::UserTarget>) {
-                self->send(*joined, actors::target_atom::value, *member, m);
-              } else if constexpr (std::is_same_v<T, protocol::MemberPose>) {
-                self->send(*joined, actors::pose_atom::value, *member, m);
-              } else if constexpr (std::is_same_v<T, protocol::DroneAction>) {
-                self->send(*joined, actors::drone_action_atom::value, *member, m);
-              } else if constexpr (std::is_same_v<T, protocol::ReplayControl>) {
-                self->send(*joined, actors::replay_atom::value, *member, m);
-              } else {
-                static_assert(std::is_same_v<T, protocol::FinalGoal>, "a client message without a route");
-                self->send(*joined, actors::goal_atom::value, *member, m);
-              }
-            },
-            message);
-      },
-      [=](closed_atom) {
-        if (*member != 0 && *joined) self->send(*joined, actors::leave_atom::value, *member);
-        self->quit();
-      },
-  };
-}
+  }
+  void joined() override {
+    asio::post(shared_->ioc, [c = connection_] {
+      if (auto s = c.lock()) s->joined();
+    });
+  }
+
+ private:
+  std::shared_ptr<Shared> shared_;  ///< keeps the io_context alive for late calls
+  std::weak_ptr<Connection> connection_;
+};
 
 template <class Stream>
 void WsConnection<Stream>::start(http::request<http::string_body> request, std::span<const std::uint8_t> early) {
@@ -372,7 +314,7 @@ void WsConnection<Stream>::on_read(beast::error_code ec, std::size_t) {
   } else {
     auto decoded = protocol::decode_client_frame(bytes, {shared_->config.max_frame_bytes});
     if (decoded.ok())
-      caf::anon_send(actor_, inbound_atom::value, decoded.message());
+      link_->on_message(decoded.message());
     else
       refusal = decoded.error();
   }
@@ -442,7 +384,7 @@ void WsConnection<Stream>::finish() {
   ws_.next_layer().on_bytes(nullptr);
   raw_layer(ws_.next_layer().next_layer()).on_bytes(nullptr);
   shared_->limits.release(address_);
-  if (actor_) caf::anon_send(actor_, closed_atom::value);
+  if (link_) link_->on_closed();
   beast::error_code ignored;
   beast::get_lowest_layer(ws_).socket().close(ignored);
   std::lock_guard<std::mutex> lock(shared_->mutex);
@@ -491,7 +433,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession<Stream>> {
       if (auto why = shared_->limits.admit(address_)) return refuse(http::status::service_unavailable, *why, req.version());
       beast::get_lowest_layer(stream_).expires_never();
       auto conn = std::make_shared<WsConnection<Stream>>(std::move(stream_), shared_, peer_, address_);
-      conn->attach(shared_->system->spawn(connection_actor, std::weak_ptr<Connection>(conn), shared_));
+      conn->attach(shared_->links(std::make_shared<PostingSocket>(shared_, std::weak_ptr<Connection>(conn))));
       {
         std::lock_guard<std::mutex> lock(shared_->mutex);
         shared_->connections.insert(conn);
@@ -612,14 +554,13 @@ struct WsServer::Impl {
   }
 };
 
-WsServer::WsServer(caf::actor_system& system, std::map<std::string, caf::actor> sessions, NetConfig config)
+WsServer::WsServer(std::vector<std::string> sessions, MemberLinkFactory links, NetConfig config)
     : impl_(std::make_unique<Impl>()) {
   impl_->shared->config = std::move(config);
-  impl_->shared->system = &system;
-  impl_->shared->sessions = std::move(sessions);
+  impl_->shared->links = std::move(links);
   impl_->shared->limits = ConnectionLimits(impl_->shared->config.max_connections, impl_->shared->config.max_connections_per_address);
   impl_->shared->web.root = impl_->shared->config.web_root;
-  for (const auto& [name, actor] : impl_->shared->sessions) impl_->shared->web.sessions.push_back(name);
+  impl_->shared->web.sessions = std::move(sessions);
 }
 
 WsServer::~WsServer() { stop("the server is shutting down"); }

@@ -1,12 +1,10 @@
 #pragma once
 
+#include "net/member_link.hpp"
 #include "net/tls_context.hpp"
-
-#include <caf/all.hpp>
 
 #include <cstddef>
 #include <filesystem>
-#include <map>
 #include <memory>
 #include <string>
 #include <variant>
@@ -23,7 +21,7 @@ struct NetConfig {
   double rate_limit_per_s = 200.0;                ///< client frames per second (token bucket) ...
   double rate_burst = 400.0;                      ///< ... and the burst it allows
   std::size_t abuse_limit = 100;                  ///< refusals before the connection is closed
-  std::size_t max_refused_hellos = 5;             ///< refused hellos (token, role, session) before the close
+  std::size_t max_refused_hellos = 5;             ///< refused hellos (token, role, session) before the close (the member gateway counts)
   double hello_timeout_s = 5.0;                   ///< [s] after the upgrade: closed unless joined by then
   double frame_timeout_s = 5.0;                   ///< [s] a frame (message) must arrive whole within this of its first bytes
   double request_timeout_s = 10.0;                ///< [s] for the TLS handshake and the HTTP request (header and body)
@@ -39,15 +37,17 @@ struct NetConfig {
 /// HTTP and WebSocket on one port with Boost.Beast: GET /healthz, /api/sessions, the web client's
 /// files from `web_root` (see http_routes.hpp),
 /// GET /ws upgraded to the binary flatbuffers protocol. One io thread serialises all network
-/// work; each connection has a connection actor that talks to the session actor. Every
+/// work; each connection gets a MemberLink (net/member_link.hpp) from the factory, which is given
+/// the decoded client messages and writes back through the connection's ClientSocket. Every
 /// refused frame gets an Error frame with its reason; a client that keeps abusing, or whose
 /// send queue stalls past max_queue_bytes, is closed with the reason. Refused before the upgrade:
 /// a foreign Origin (403), the connection caps (503), oversized requests (431, 413). Deadlines:
 /// the request, the hello, every frame. Transport errors are logged (net/log.hpp).
 class WsServer {
  public:
-  /// `sessions`: the session actors by name; a client names one in its Hello.
-  WsServer(caf::actor_system& system, std::map<std::string, caf::actor> sessions, NetConfig config);
+  /// `sessions`: the names /api/sessions and the status page list; `links`: makes each
+  /// connection's MemberLink (must not return null).
+  WsServer(std::vector<std::string> sessions, MemberLinkFactory links, NetConfig config);
   ~WsServer();
   WsServer(const WsServer&) = delete;
   WsServer& operator=(const WsServer&) = delete;

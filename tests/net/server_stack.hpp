@@ -5,6 +5,7 @@
 #include "common/message_types.hpp"
 #include "embedded/embedded_session.hpp"
 #include "net/ws_server.hpp"
+#include "session/member_gateway.hpp"
 #include "sim/scenario/scenario.hpp"
 
 #include <doctest/doctest.h>
@@ -31,7 +32,9 @@ struct ServerStack {
     session.open_roles = {session::Role::kSpectator};
     actors = server::spawn_embedded_session(system, *loaded.scenario, session);
     net.port = 0;
-    web = std::make_unique<server::WsServer>(system, std::map<std::string, caf::actor>{{"paper", actors.session}}, net);
+    const std::map<std::string, caf::actor> sessions{{"paper", actors.session}};
+    web = std::make_unique<server::WsServer>(actors::session_names(sessions),
+                                             actors::member_gateways(system, {sessions, net.max_refused_hellos}), net);
     const auto started = web->start();
     REQUIRE(std::holds_alternative<unsigned short>(started));
     port = std::get<unsigned short>(started);

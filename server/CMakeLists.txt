@@ -36,14 +36,15 @@ add_library(flockxr::member_link ALIAS flockxr_member_link)
 target_include_directories(flockxr_member_link INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(flockxr_member_link INTERFACE flockxr::protocol)
 
-# HTTP + WebSocket with Boost.Beast (headers only; kept in one translation unit). Knows no
-# actors: each connection's messages go to a MemberLink (main.cpp gives the member gateways).
+# HTTP + WebSocket with Boost.Beast (headers only; kept in one translation unit: net/ws_server.cpp
+# includes the parts in net/detail/). Knows no actors: each connection's messages go to a
+# MemberLink (main.cpp gives the member gateways).
 find_package(Boost 1.81 REQUIRED)
 find_package(OpenSSL REQUIRED)
 add_library(flockxr_net net/ws_server.cpp net/frame_queue.cpp net/tls_context.cpp net/http_routes.cpp net/log.cpp
   net/connection_limits.cpp net/web_security.cpp net/read_boundary.cpp net/client_address.cpp)
 target_include_directories(flockxr_net PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(flockxr_net PUBLIC flockxr::member_link flockxr::protocol flockxr::log Boost::headers OpenSSL::SSL
+target_link_libraries(flockxr_net PUBLIC flockxr::member_link flockxr::protocol flockxr::result flockxr::log Boost::headers OpenSSL::SSL
   OpenSSL::Crypto PRIVATE flockxr::options)
 
 # The server's configuration file (YAML).

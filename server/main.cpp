@@ -61,14 +61,14 @@ int serve_replays(caf::actor_system& system, const flockxr::server::ServerConfig
   const auto stop_replays = [&] {
     for (const auto& [name, actor] : *replays) caf::anon_send_exit(actor, caf::exit_reason::user_shutdown);
   };
-  if (const auto* why = std::get_if<std::string>(&started)) {
-    log::error("net", *why);
+  if (!started) {
+    log::error("net", started.error().reason);
     stop_replays();
     return 1;
   }
   for (const auto& [name, actor] : *replays) std::cout << "flockxr-server: replay '" << name << "'\n";
   const char* scheme = config.net.tls.enabled ? "https" : "http";
-  std::cout << "flockxr-server: open " << scheme << "://" << config.net.address << ":" << std::get<unsigned short>(started)
+  std::cout << "flockxr-server: open " << scheme << "://" << config.net.address << ":" << *started
             << "/  (replays: every visitor a spectator)" << std::endl;
   wait_for_stop(run_for_s);
   std::cout << "flockxr-server: shutting down" << std::endl;
@@ -281,12 +281,12 @@ int main(int argc, char** argv) {
   server::WsServer web(actors::session_names(by_name), actors::member_gateways(system, {by_name, config.net.max_refused_hellos}),
                        config.net);
   const auto started = web.start();
-  if (const auto* why = std::get_if<std::string>(&started)) {
-    log::error("net", *why);
+  if (!started) {
+    log::error("net", started.error().reason);
     stop_all();
     return 1;
   }
-  const unsigned short bound = std::get<unsigned short>(started);
+  const unsigned short bound = *started;
   for (const auto& entry : config.sessions) {
     std::size_t over_dds = 0;
     for (const auto& d : entry.scenario.drones) over_dds += d.link == sim::DroneLink::kDds;

@@ -212,11 +212,11 @@ int main(int argc, char** argv) {
   server::WsServer web(flockxr::actors::session_names(sessions),
                        flockxr::actors::member_gateways(system, {sessions, net.max_refused_hellos}), net);
   const auto started = web.start();
-  if (!std::holds_alternative<unsigned short>(started)) {
-    std::fprintf(stderr, "flockxr-load: %s\n", std::get<std::string>(started).c_str());
+  if (!started) {
+    std::fprintf(stderr, "flockxr-load: %s\n", started.error().reason.c_str());
     return 1;
   }
-  const unsigned short port = std::get<unsigned short>(started);
+  const unsigned short port = *started;
 
   // Phase 1: the recording on (with --record; with --toggle only in every other window), 0: off.
   // Latencies, bytes and CPU go to the phase they were measured in.

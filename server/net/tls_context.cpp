@@ -80,24 +80,24 @@ bool self_signed_pem(const std::string& names, std::string& cert_pem, std::strin
 
 }  // namespace
 
-std::variant<std::shared_ptr<ssl::context>, std::string> make_tls_context(const TlsConfig& config) {
+Result<std::shared_ptr<ssl::context>> make_tls_context(const TlsConfig& config) {
   auto ctx = std::make_shared<ssl::context>(ssl::context::tls_server);
   ctx->set_options(ssl::context::default_workarounds | ssl::context::no_sslv2 | ssl::context::no_sslv3 |
                    ssl::context::no_tlsv1 | ssl::context::no_tlsv1_1 | ssl::context::single_dh_use);
   boost::system::error_code ec;
   if (!config.certificate_file.empty() || !config.key_file.empty()) {
     ctx->use_certificate_chain_file(config.certificate_file, ec);
-    if (ec) return "TLS certificate " + config.certificate_file + ": " + ec.message();
+    if (ec) return io_error("TLS certificate " + config.certificate_file + ": " + ec.message());
     ctx->use_private_key_file(config.key_file, ssl::context::pem, ec);
-    if (ec) return "TLS key " + config.key_file + ": " + ec.message();
+    if (ec) return io_error("TLS key " + config.key_file + ": " + ec.message());
     return ctx;
   }
-  if (!config.self_signed) return std::string("TLS is on but neither certificate files nor self_signed are given");
+  if (!config.self_signed) return invalid_input("TLS is on but neither certificate files nor self_signed are given");
   std::string cert, key, error;
-  if (!self_signed_pem(config.self_signed_names, cert, key, error)) return error;
+  if (!self_signed_pem(config.self_signed_names, cert, key, error)) return io_error(error);
   ctx->use_certificate_chain(boost::asio::buffer(cert), ec);
   if (!ec) ctx->use_private_key(boost::asio::buffer(key), ssl::context::pem, ec);
-  if (ec) return "self-signed TLS: " + ec.message();
+  if (ec) return io_error("self-signed TLS: " + ec.message());
   return ctx;
 }
 

@@ -1,10 +1,11 @@
 #pragma once
 
+#include "common/core/result.hpp"
+
 #include <boost/asio/ssl/context.hpp>
 
 #include <memory>
 #include <string>
-#include <variant>
 
 namespace flockxr::server {
 
@@ -19,7 +20,8 @@ struct TlsConfig {
   std::string self_signed_names = "localhost,127.0.0.1";
 };
 
-/// A server TLS context (TLS 1.2 or newer) from the files, or self-signed; or why it failed.
-std::variant<std::shared_ptr<boost::asio::ssl::context>, std::string> make_tls_context(const TlsConfig& config);
+/// A server TLS context (TLS 1.2 or newer) from the files, or self-signed; or why it failed
+/// (kIo: a file cannot be read or used; kInvalidInput: neither files nor self_signed given).
+Result<std::shared_ptr<boost::asio::ssl::context>> make_tls_context(const TlsConfig& config);
 
 }  // namespace flockxr::server

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "common/core/result.hpp"
 #include "net/member_link.hpp"
 #include "net/tls_context.hpp"
 
@@ -7,7 +8,6 @@
 #include <filesystem>
 #include <memory>
 #include <string>
-#include <variant>
 #include <vector>
 
 namespace flockxr::server {
@@ -52,8 +52,9 @@ class WsServer {
   WsServer(const WsServer&) = delete;
   WsServer& operator=(const WsServer&) = delete;
 
-  /// Binds, listens and starts the io thread. Returns the bound port, or why it failed.
-  std::variant<unsigned short, std::string> start();
+  /// Binds, listens and starts the io thread. Returns the bound port, or why it failed
+  /// (kInvalidInput: the address; kIo: the TLS files, or the port cannot be bound).
+  Result<unsigned short> start();
 
   /// Tells every client why (ServerShutdown), closes them, stops the io thread. Idempotent.
   void stop(const std::string& reason);

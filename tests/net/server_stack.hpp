@@ -11,7 +11,6 @@
 #include <doctest/doctest.h>
 
 #include <memory>
-#include <variant>
 
 namespace flockxr::test {
 
@@ -36,8 +35,8 @@ struct ServerStack {
     web = std::make_unique<server::WsServer>(actors::session_names(sessions),
                                              actors::member_gateways(system, {sessions, net.max_refused_hellos}), net);
     const auto started = web->start();
-    REQUIRE(std::holds_alternative<unsigned short>(started));
-    port = std::get<unsigned short>(started);
+    REQUIRE_MESSAGE(started.ok(), started.error().reason);
+    port = *started;
   }
   ~ServerStack() {
     web->stop("test over");

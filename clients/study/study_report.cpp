@@ -366,7 +366,8 @@ std::string write_family_report(const std::string& dir, const std::vector<sim::S
     md << "# Scene family study\n\n`" << command << "`\n\n" << scenes.size() << " scenes, " << pairs.size()
        << " pairs of runs";
   md << " (baseline: J_usr off; shared: J_usr on; the same scene, operator model and seed), and the "
-        "autonomous team (no operator, F_usr = 0) on the same scenes and seeds.\n"
+        "autonomous team (no operator: an autopilot drags the marker along the plan, J_usr off) on the same scenes and "
+        "seeds.\n"
      << "Collision: a drone centre closer than " << fmt(kCollisionDistanceM, 2)
      << " m to the true surface. Near collision: two drone centres closer than the scenario's floor, "
         "2 team.drone_radius_m + team.separation_margin_m. Success intervals: 95 % Wilson score.\n\n"

@@ -22,6 +22,7 @@ add_subdirectory(drone)
 flockxr_find_caf()
 add_library(flockxr_actors
   common/message_types.cpp
+  session/join_refusal.cpp
   session/session_actor.cpp
   session/member_gateway.cpp
   map/map_actor.cpp

@@ -4,6 +4,10 @@
 #include "session/core/admission.hpp"
 #include "session/core/display_name.hpp"
 
+#include <caf/actor_system.hpp>
+#include <caf/stateful_actor.hpp>
+#include <caf/typed_event_based_actor.hpp>
+
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -15,9 +19,17 @@ namespace {
 using lease_due_atom = caf::atom_constant<caf::atom("leasedue")>;
 /// (observer_snapshot): time for the observer's next map snapshot.
 using observer_snapshot_atom = caf::atom_constant<caf::atom("obsnap")>;
+/// (members_due): time for the Members frame that member changes scheduled.
+using members_due_atom = caf::atom_constant<caf::atom("membersdue")>;
+/// (status_due): time for the periodic ControlStatus broadcast.
+using status_due_atom = caf::atom_constant<caf::atom("statusdue")>;
+
+/// The session actor as it is spawned: its interface and its own timers.
+using session_impl = live_session_actor::extend<caf::reacts_to<lease_due_atom, double>, caf::reacts_to<observer_snapshot_atom>,
+                                                caf::reacts_to<members_due_atom>, caf::reacts_to<status_due_atom>>;
 
 struct Member {
-  caf::actor handle;
+  member_actor handle;
   session::Role role;
   std::string name;
   protocol::MemberPose pose;
@@ -28,6 +40,7 @@ struct Member {
 struct SessionState {
   SessionConfig config;
   team_actor team;
+  map_actor map;  ///< may be invalid: no map snapshots
   session::ControlLease lease;
   std::map<session::MemberId, Member> members;
   session::MemberId next_id = 1;
@@ -39,27 +52,26 @@ struct SessionState {
   bool members_scheduled = false;
   /// The deadline [s] the earliest pending lease timer was armed for; none: no timer pending.
   std::optional<double> lease_timer_at_s;
-
-  SessionState(SessionConfig c, team_actor t)
-      : config(std::move(c)), team(std::move(t)), lease(config.lease_stale_after_s, config.takeover_timeout_s) {}
 };
 
-double seconds_since(caf::event_based_actor* self, const SessionState& s) {
+using session_pointer = session_impl::stateful_pointer<SessionState>;
+
+double seconds_since(session_pointer self, const SessionState& s) {
   return std::chrono::duration<double>(self->clock().now() - s.start).count();
 }
 
-void send_error(caf::event_based_actor* self, const caf::actor& to, protocol::ErrorCode code, std::string reason) {
-  self->send(to, frame_atom::value, protocol::encode_error({code, std::move(reason)}));
+void send_error(session_pointer self, const member_actor& to, protocol::ErrorCode code, std::string reason) {
+  self->send(to, deliver_atom::value, WireFrame{protocol::encode_error({code, std::move(reason)})});
 }
 
-void broadcast(caf::event_based_actor* self, const SessionState& s, const protocol::Frame& frame) {
+void broadcast(session_pointer self, const SessionState& s, const protocol::Frame& frame) {
   if (s.config.observer) s.config.observer->broadcast(frame);
   const bool delta = protocol::server_message_of(frame) == protocol::ServerMessage::kDelta;
   for (const auto& [id, m] : s.members)
-    if (!(delta && m.awaiting_snapshot)) self->send(m.handle, frame_atom::value, frame);
+    if (!(delta && m.awaiting_snapshot)) self->send(m.handle, deliver_atom::value, WireFrame{frame});
 }
 
-void broadcast_status(caf::event_based_actor* self, const SessionState& s) {
+void broadcast_status(session_pointer self, const SessionState& s) {
   const auto status = s.lease.status();
   std::string holder_name;
   if (status.holder)
@@ -68,14 +80,14 @@ void broadcast_status(caf::event_based_actor* self, const SessionState& s) {
 }
 
 /// Marks the member list changed; one Members frame goes out within members_period_s.
-void members_changed(caf::event_based_actor* self, SessionState& s) {
+void members_changed(session_pointer self, SessionState& s) {
   s.members_dirty = true;
   if (s.members_scheduled) return;
   s.members_scheduled = true;
-  self->delayed_send(self, std::chrono::milliseconds(static_cast<long>(s.config.members_period_s * 1000.0)), members_atom::value);
+  self->delayed_send(self, std::chrono::milliseconds(static_cast<long>(s.config.members_period_s * 1000.0)), members_due_atom::value);
 }
 
-void broadcast_members(caf::event_based_actor* self, SessionState& s) {
+void broadcast_members(session_pointer self, SessionState& s) {
   std::vector<protocol::MemberInfo> list;
   list.reserve(s.members.size());
   for (const auto& [id, m] : s.members) list.push_back({id, m.name, m.role, m.pose});
@@ -84,7 +96,7 @@ void broadcast_members(caf::event_based_actor* self, SessionState& s) {
 }
 
 /// Arms a timer for the lease's next deadline unless one fires at or before it already.
-void arm_lease_timer(caf::event_based_actor* self, SessionState& s) {
+void arm_lease_timer(session_pointer self, SessionState& s) {
   const auto due = s.lease.next_deadline_s();
   if (!due || (s.lease_timer_at_s && *s.lease_timer_at_s <= *due)) return;
   s.lease_timer_at_s = *due;
@@ -97,7 +109,7 @@ void arm_lease_timer(caf::event_based_actor* self, SessionState& s) {
 /// After the lease changed: a team whose holder is gone (freed, or handed to a member who has
 /// not commanded yet) holds position; every member sees the new status; the timer follows
 /// the new deadlines.
-void lease_changed(caf::event_based_actor* self, SessionState& s, const session::LeaseStatus& before) {
+void lease_changed(session_pointer self, SessionState& s, const session::LeaseStatus& before) {
   const auto after = s.lease.status();
   if (after.holder != before.holder || after.epoch != before.epoch || after.takeover_requester != before.takeover_requester) {
     if (before.holder && after.holder != before.holder) self->send(s.team, hold_atom::value);
@@ -115,7 +127,7 @@ std::string seconds_text(double s) {
 }
 
 /// Applies the lease deadlines reached now; a requester whose request lapsed is told.
-void apply_lease_deadlines(caf::event_based_actor* self, SessionState& s) {
+void apply_lease_deadlines(session_pointer self, SessionState& s) {
   const auto before = s.lease.status();
   const auto expiry = s.lease.expire(seconds_since(self, s));
   if (expiry.request_timed_out)
@@ -160,7 +172,7 @@ std::chrono::milliseconds period(const SessionConfig& c) {
 
 /// Empty when member `id` may command the team with `epoch` and the position lies inside the
 /// geofence; otherwise the member gets an Error frame naming the cause, which is returned.
-std::string refuse_command(caf::event_based_actor* self, const SessionState& s, session::MemberId id, std::uint64_t epoch,
+std::string refuse_command(session_pointer self, const SessionState& s, session::MemberId id, std::uint64_t epoch,
                            const Eigen::Vector3d& position, const char* what) {
   const auto member = s.members.find(id);
   if (member == s.members.end()) return "not a member";
@@ -189,63 +201,58 @@ void observe_command(const SessionState& s, session::MemberId id, protocol::Clie
 }
 
 /// The next map snapshot for the observer.
-void arm_observer_snapshot(caf::event_based_actor* self, const SessionState& s) {
+void arm_observer_snapshot(session_pointer self, const SessionState& s) {
   const auto period = std::chrono::milliseconds(static_cast<long>(s.config.observer_snapshot_period_s * 1000.0));
   self->delayed_send(self, period, observer_snapshot_atom::value);
 }
 
-}  // namespace
-
-caf::behavior session_actor(caf::event_based_actor* self, SessionConfig config, team_actor team, map_actor map) {
-  auto state = std::make_shared<SessionState>(std::move(config), std::move(team));
-  state->start = self->clock().now();
-  if (state->config.goal) state->goal = protocol::encode_final_goal({0, *state->config.goal});
-  if (state->config.status_period_s > 0.0)
-    self->delayed_send(self, period(state->config), tick_atom::value);
-  if (state->config.observer && map) self->send(self, observer_snapshot_atom::value);
+session_impl::behavior_type session_fn(session_pointer self, SessionConfig config, team_actor team, map_actor map) {
+  auto& st = self->state;
+  st.config = std::move(config);
+  st.team = std::move(team);
+  st.map = std::move(map);
+  st.lease = session::ControlLease(st.config.lease_stale_after_s, st.config.takeover_timeout_s);
+  st.start = self->clock().now();
+  if (st.config.goal) st.goal = protocol::encode_final_goal({0, *st.config.goal});
+  if (st.config.status_period_s > 0.0) self->delayed_send(self, period(st.config), status_due_atom::value);
+  if (st.config.observer && st.map) self->send(self, observer_snapshot_atom::value);
 
   return {
-      [=](join_atom, const caf::actor& member, const protocol::Hello& hello) -> session::MemberId {
-        auto& s = *state;
-        if (auto why = protocol::version_mismatch(hello.protocol_version); !why.empty()) {
-          send_error(self, member, protocol::ErrorCode::kVersionMismatch, std::move(why));
-          return 0;
-        }
-        if (hello.session != s.config.name) {
-          send_error(self, member, protocol::ErrorCode::kUnauthorized, "no session named '" + hello.session + "'");
-          return 0;
-        }
-        if (const auto why = session::join_refusal({s.config.tokens, s.config.open_roles}, hello.role, hello.token)) {
-          send_error(self, member, protocol::ErrorCode::kUnauthorized, *why);
-          return 0;
-        }
+      [self](join_atom, const member_actor& member, const protocol::Hello& hello) -> caf::result<session::MemberId> {
+        auto& s = self->state;
+        if (auto why = protocol::version_mismatch(hello.protocol_version); !why.empty())
+          return make_error(join_refusal::version_mismatch, std::move(why));
+        if (hello.session != s.config.name)
+          return make_error(join_refusal::no_such_session, "no session named '" + hello.session + "'");
+        if (const auto why = session::join_refusal({s.config.tokens, s.config.open_roles}, hello.role, hello.token))
+          return make_error(join_refusal::unauthorized, *why);
         const session::MemberId id = s.next_id++;
-        s.members[id] = Member{member, hello.role, display_name(s, id, hello.name), {}, static_cast<bool>(map)};
-        self->send(member, frame_atom::value,
-                   protocol::encode_welcome({s.config.name, hello.role, id, seconds_since(self, s)}));
-        if (s.goal) self->send(member, frame_atom::value, s.goal);
+        s.members[id] = Member{member, hello.role, display_name(s, id, hello.name), {}, static_cast<bool>(s.map)};
+        self->send(member, deliver_atom::value,
+                   WireFrame{protocol::encode_welcome({s.config.name, hello.role, id, seconds_since(self, s)})});
+        if (s.goal) self->send(member, deliver_atom::value, WireFrame{s.goal});
         members_changed(self, s);
         // The map sends its deltas and this answer in order: deltas before it are in the snapshot.
-        if (map)
-          self->request(map, caf::infinite, snapshot_atom::value).then([=](const WireFrame& snapshot) {
-            const auto joined = state->members.find(id);
-            if (joined == state->members.end()) return;
+        if (s.map)
+          self->request(s.map, caf::infinite, snapshot_atom::value).then([self, id, member](const WireFrame& snapshot) {
+            const auto joined = self->state.members.find(id);
+            if (joined == self->state.members.end()) return;
             joined->second.awaiting_snapshot = false;
-            self->send(member, frame_atom::value, snapshot.bytes);
+            self->send(member, deliver_atom::value, snapshot);
           });
         broadcast_status(self, s);
         return id;
       },
-      [=](leave_atom, session::MemberId id) {
-        auto& s = *state;
+      [self](leave_atom, session::MemberId id) {
+        auto& s = self->state;
         apply_lease_deadlines(self, s);
         const auto before = s.lease.status();
         s.lease.disconnect(id, seconds_since(self, s));
         if (s.members.erase(id) > 0) members_changed(self, s);
         lease_changed(self, s, before);
       },
-      [=](control_atom, session::MemberId id, const protocol::TakeControl& m) {
-        auto& s = *state;
+      [self](session::MemberId id, const protocol::TakeControl& m) {
+        auto& s = self->state;
         const auto member = s.members.find(id);
         if (member == s.members.end()) return;
         apply_lease_deadlines(self, s);  // a lapsed request is told before anything else happens
@@ -266,71 +273,81 @@ caf::behavior session_actor(caf::event_based_actor* self, SessionConfig config, 
         observe_command(s, id, m, r.ok() ? std::string() : std::string(session::to_string(r.error)));
         lease_changed(self, s, before);
       },
-      [=](target_atom, session::MemberId id, const protocol::UserTarget& m) {
-        auto refusal = refuse_command(self, *state, id, m.epoch, m.position, "user_target");
-        if (refusal.empty())
-          self->send(state->team, marker_atom::value, team::Marker{m.position, m.velocity});
-        observe_command(*state, id, m, std::move(refusal));
+      [self](session::MemberId id, const protocol::UserTarget& m) {
+        auto& s = self->state;
+        auto refusal = refuse_command(self, s, id, m.epoch, m.position, "user_target");
+        if (refusal.empty()) self->send(s.team, marker_atom::value, team::Marker{m.position, m.velocity});
+        observe_command(s, id, m, std::move(refusal));
       },
-      [=](goal_atom, session::MemberId id, const protocol::FinalGoal& m) {
-        auto refusal = refuse_command(self, *state, id, m.epoch, m.position, "final_goal");
-        observe_command(*state, id, m, refusal);
+      [self](session::MemberId id, const protocol::FinalGoal& m) {
+        auto& s = self->state;
+        auto refusal = refuse_command(self, s, id, m.epoch, m.position, "final_goal");
+        observe_command(s, id, m, refusal);
         if (!refusal.empty()) return;
-        self->send(state->team, goal_atom::value, m.position);
-        state->goal = protocol::encode_final_goal(m);
-        broadcast(self, *state, state->goal);
+        self->send(s.team, goal_atom::value, m.position);
+        s.goal = protocol::encode_final_goal(m);
+        broadcast(self, s, s.goal);
       },
-      [=](drone_action_atom, session::MemberId id, const protocol::DroneAction& m) {
-        const auto member = state->members.find(id);
-        if (member == state->members.end()) return;
+      [self](session::MemberId id, const protocol::DroneAction& m) {
+        auto& s = self->state;
+        const auto member = s.members.find(id);
+        if (member == s.members.end()) return;
         if (member->second.role != session::Role::kAdmin) {
           const std::string why = "only an admin may arm a drone or switch its mode";
           send_error(self, member->second.handle, protocol::ErrorCode::kUnauthorized, why);
-          return observe_command(*state, id, m, why);
+          return observe_command(s, id, m, why);
         }
-        const std::string why = state->config.drone_action ? state->config.drone_action(m) : "this session has no drone autopilot link";
+        const std::string why = s.config.drone_action ? s.config.drone_action(m) : "this session has no drone autopilot link";
         if (!why.empty()) send_error(self, member->second.handle, protocol::ErrorCode::kInvalidValue, why);
-        observe_command(*state, id, m, why);
+        observe_command(s, id, m, why);
       },
-      [=](notice_atom, const std::string& text) {
-        for (const auto& [id, m] : state->members)
+      [self](session::MemberId id, const protocol::ReplayControl&) {
+        auto& s = self->state;
+        if (const auto member = s.members.find(id); member != s.members.end())
+          send_error(self, member->second.handle, protocol::ErrorCode::kUnknownType,
+                     "replay_control: session '" + s.config.name + "' is live, not a replay");
+      },
+      [self](session::MemberId id, const protocol::MemberPose& pose) {
+        auto& s = self->state;
+        const auto member = s.members.find(id);
+        if (member == s.members.end()) return;
+        member->second.pose = pose;
+        members_changed(self, s);
+      },
+      [self](broadcast_atom, const WireFrame& frame) { broadcast(self, self->state, frame.bytes); },
+      [self](notice_atom, const std::string& text) {
+        for (const auto& [id, m] : self->state.members)
           if (m.role == session::Role::kAdmin) send_error(self, m.handle, protocol::ErrorCode::kInternal, text);
       },
-      [=](observer_snapshot_atom) {
-        self->request(map, caf::infinite, snapshot_atom::value).then([=](const WireFrame& snapshot) {
-          state->config.observer->map_snapshot(snapshot.bytes);
+      [self](observer_snapshot_atom) {
+        self->request(self->state.map, caf::infinite, snapshot_atom::value).then([self](const WireFrame& snapshot) {
+          self->state.config.observer->map_snapshot(snapshot.bytes);
         });
-        arm_observer_snapshot(self, *state);
+        arm_observer_snapshot(self, self->state);
       },
-      [=](replay_atom, session::MemberId id, const protocol::ReplayControl&) {
-        if (const auto member = state->members.find(id); member != state->members.end())
-          send_error(self, member->second.handle, protocol::ErrorCode::kUnknownType,
-                     "replay_control: session '" + state->config.name + "' is live, not a replay");
+      [self](members_due_atom) {
+        auto& s = self->state;
+        s.members_scheduled = false;
+        if (s.members_dirty) broadcast_members(self, s);
       },
-      [=](pose_atom, session::MemberId id, const protocol::MemberPose& pose) {
-        const auto member = state->members.find(id);
-        if (member == state->members.end()) return;
-        member->second.pose = pose;
-        members_changed(self, *state);
-      },
-      [=](members_atom) {
-        state->members_scheduled = false;
-        if (state->members_dirty) broadcast_members(self, *state);
-      },
-      [=](broadcast_atom, const WireFrame& frame) { broadcast(self, *state, frame.bytes); },
-      [=](lease_due_atom, double at) {
-        auto& s = *state;
+      [self](lease_due_atom, double at) {
+        auto& s = self->state;
         if (s.lease_timer_at_s == at) s.lease_timer_at_s.reset();
         apply_lease_deadlines(self, s);
       },
-      [=](tick_atom) {
-        auto& s = *state;
+      [self](status_due_atom) {
+        auto& s = self->state;
         apply_lease_deadlines(self, s);
         broadcast_status(self, s);
-        if (s.config.status_period_s > 0.0)
-          self->delayed_send(self, period(s.config), tick_atom::value);
+        if (s.config.status_period_s > 0.0) self->delayed_send(self, period(s.config), status_due_atom::value);
       },
   };
+}
+
+}  // namespace
+
+live_session_actor spawn_session(caf::actor_system& system, SessionConfig config, team_actor team, map_actor map) {
+  return system.spawn(session_fn, std::move(config), std::move(team), std::move(map));
 }
 
 }  // namespace flockxr::actors

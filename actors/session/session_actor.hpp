@@ -1,10 +1,13 @@
 #pragma once
 
-#include "common/messages.hpp"
 #include "map/map_interface.hpp"
-#include "team/team_interface.hpp"
 #include "session/core/control_lease.hpp"
+#include "session/session_interface.hpp"
 #include "session/session_observer.hpp"
+#include "team/team_interface.hpp"
+
+#include <Eigen/Core>
+#include <caf/fwd.hpp>
 
 #include <functional>
 #include <map>
@@ -48,18 +51,19 @@ struct SessionConfig {
   double observer_snapshot_period_s = 10.0;
 };
 
-/// The session actor: members with roles, the control lease, and the gate between the
-/// browsers' commands and the team. Display names are cleaned and made unique within the
-/// session (the member id stays the identity). Every refusal reaches the member as an Error frame with
-/// its reason; every change of control reaches every member as a ControlStatus frame.
-/// `team` receives (marker, Marker), (hold) when the holder is gone, and (goal, G).
-/// `map` (may be invalid) gives each new member a snapshot of the map; the session forwards
-/// every (broadcast, WireFrame) it receives (team state, plans, map deltas, drone reports) to all
-/// members. A drone_action is carried out for admins only (config.drone_action); operators
-/// and spectators are refused with Unauthorized. (notice, text) tells the admins (an Error
-/// frame, kInternal) of a fault that leaves the session running, such as a recording that
-/// stopped.
-caf::behavior session_actor(caf::event_based_actor* self, SessionConfig config, team_actor team, map_actor map);
+/// Spawns the session actor: members with roles, the control lease, and the gate between the
+/// browsers' commands and the team. A join is answered with the member id, or refused with a
+/// join_refusal error and its reason (the member's edge shows it as an Error frame). Display
+/// names are cleaned and made unique within the session (the member id stays the identity).
+/// Every refusal of a command reaches the member as an Error frame with its reason; every change
+/// of control reaches every member as a ControlStatus frame. `team` receives (marker, Marker),
+/// (hold) when the holder is gone, and (goal, G). `map` (may be invalid) gives each new member a
+/// snapshot of the map; the session forwards every (broadcast, WireFrame) it receives (team
+/// state, plans, map deltas, drone reports) to all members. A drone_action is carried out for
+/// admins only (config.drone_action); operators and spectators are refused with Unauthorized.
+/// (notice, text) tells the admins (an Error frame, kInternal) of a fault that leaves the
+/// session running, such as a recording that stopped.
+live_session_actor spawn_session(caf::actor_system& system, SessionConfig config, team_actor team, map_actor map);
 
 }  // namespace flockxr::actors
 

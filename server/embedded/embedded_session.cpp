@@ -23,10 +23,9 @@ EmbeddedSession spawn_embedded_session(caf::actor_system& system, const sim::Sce
 
   s.team = actors::spawn_team(system, sim::round_config(sc), s.planner, s.map);
   if (!session_config.goal) session_config.goal = sc.goal;
-  s.session = system.spawn(actors::session_actor, std::move(session_config), s.team, s.map);
-  const auto sink = caf::actor_cast<actors::frame_sink_actor>(s.session);
-  caf::anon_send(s.team, actors::subscribe_atom::value, sink);
-  caf::anon_send(s.map, actors::subscribe_atom::value, sink);
+  s.session = actors::spawn_session(system, std::move(session_config), s.team, s.map);
+  caf::anon_send(s.team, actors::subscribe_atom::value, actors::frame_sink_actor(s.session));
+  caf::anon_send(s.map, actors::subscribe_atom::value, actors::frame_sink_actor(s.session));
 
   const auto world = std::make_shared<const sim::World>(sc.world);
   for (std::size_t i = 0; i < sc.drones.size(); ++i) {

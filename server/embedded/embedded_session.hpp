@@ -16,7 +16,7 @@ namespace flockxr::server {
 
 /// The actors of one session whose drones are simulated in-process.
 struct EmbeddedSession {
-  caf::actor session;
+  actors::live_session_actor session;
   actors::team_actor team;
   actors::map_actor map;
   actors::planner_actor planner;

@@ -1,7 +1,10 @@
 #include "replay/replay_actor.hpp"
 
-#include "common/messages.hpp"
 #include "protocol/codec.hpp"
+
+#include <caf/actor_system.hpp>
+#include <caf/stateful_actor.hpp>
+#include <caf/typed_event_based_actor.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -14,11 +17,14 @@ namespace {
 /// (replay_tick): time to hand the playing viewers what is due.
 using replay_tick_atom = caf::atom_constant<caf::atom("rtick")>;
 
+/// The replay actor as it is spawned: a session's interface and its own timer.
+using replay_impl = actors::session_actor::extend<caf::reacts_to<replay_tick_atom>>;
+
 using Clock = std::chrono::steady_clock;
 
 /// One viewer's own playback.
 struct Viewer {
-  caf::actor handle;
+  actors::member_actor handle;
   double position_ns = 0.0;  ///< where it stands [ns since 1970]
   bool playing = true;
   double speed = 1.0;
@@ -37,6 +43,8 @@ struct ReplayState {
   bool ticking = false;
 };
 
+using replay_pointer = replay_impl::stateful_pointer<ReplayState>;
+
 protocol::ReplayStatus status_of(ReplayState& s, const Viewer& v) {
   auto& t = *s.timeline;
   const auto at = static_cast<std::uint64_t>(v.position_ns);
@@ -49,37 +57,35 @@ protocol::ReplayStatus status_of(ReplayState& s, const Viewer& v) {
           v.speed};
 }
 
-void send_error(caf::event_based_actor* self, const caf::actor& to, protocol::ErrorCode code, std::string reason) {
-  self->send(to, actors::frame_atom::value, protocol::encode_error({code, std::move(reason)}));
+void send_error(replay_pointer self, const actors::member_actor& to, protocol::ErrorCode code, std::string reason) {
+  self->send(to, actors::deliver_atom::value, actors::WireFrame{protocol::encode_error({code, std::move(reason)})});
 }
 
-void send_status(caf::event_based_actor* self, ReplayState& s, Viewer& v) {
-  self->send(v.handle, actors::frame_atom::value, protocol::encode_replay_status(status_of(s, v)));
+void send_status(replay_pointer self, ReplayState& s, Viewer& v) {
+  self->send(v.handle, actors::deliver_atom::value, actors::WireFrame{protocol::encode_replay_status(status_of(s, v))});
   v.last_status = Clock::now();
 }
 
 /// Puts viewer `v` at `unix_ns`: the state there, then its status.
-void seek(caf::event_based_actor* self, ReplayState& s, Viewer& v, double unix_ns) {
+void seek(replay_pointer self, ReplayState& s, Viewer& v, double unix_ns) {
   const auto& t = *s.timeline;
   v.position_ns = std::clamp(unix_ns, static_cast<double>(t.start_ns()), static_cast<double>(t.end_ns()));
   auto frames = s.timeline->state_at(static_cast<std::uint64_t>(v.position_ns), v.map_version);
   if (!frames) return send_error(self, v.handle, protocol::ErrorCode::kInternal, "replay: " + frames.error().reason);
-  for (auto& f : *frames) self->send(v.handle, actors::frame_atom::value, std::move(f));
+  for (auto& f : *frames) self->send(v.handle, actors::deliver_atom::value, actors::WireFrame{std::move(f)});
   send_status(self, s, v);
 }
 
 /// Arms the next tick unless one is pending; playback's clock starts now when it was idle.
-void arm_tick(caf::event_based_actor* self, ReplayState& s, bool from_idle = true) {
+void arm_tick(replay_pointer self, ReplayState& s, bool from_idle = true) {
   if (s.ticking) return;
   s.ticking = true;
   if (from_idle) s.last_tick = Clock::now();
   self->delayed_send(self, std::chrono::microseconds(static_cast<long>(s.config.tick_period_s * 1e6)), replay_tick_atom::value);
 }
 
-}  // namespace
-
-caf::behavior replay_actor(caf::event_based_actor* self, ReplayConfig config, std::shared_ptr<ReplayTimeline> timeline) {
-  auto state = std::make_shared<ReplayState>();
+replay_impl::behavior_type replay_fn(replay_pointer self, ReplayConfig config, std::shared_ptr<ReplayTimeline> timeline) {
+  auto state = &self->state;
   state->config = std::move(config);
   state->timeline = std::move(timeline);
   const auto refuse_in_replay = [=](session::MemberId id, const char* what) {
@@ -88,15 +94,13 @@ caf::behavior replay_actor(caf::event_based_actor* self, ReplayConfig config, st
                  std::string(what) + " refused: '" + state->config.name + "' is a replay; every viewer is a spectator");
   };
   return {
-      [=](actors::join_atom, const caf::actor& member, const protocol::Hello& hello) -> session::MemberId {
+      [=](actors::join_atom, const actors::member_actor& member, const protocol::Hello& hello) -> caf::result<session::MemberId> {
         auto& s = *state;
-        if (auto why = protocol::version_mismatch(hello.protocol_version); !why.empty()) {
-          send_error(self, member, protocol::ErrorCode::kVersionMismatch, std::move(why));
-          return 0;
-        }
+        if (auto why = protocol::version_mismatch(hello.protocol_version); !why.empty())
+          return actors::make_error(actors::join_refusal::version_mismatch, std::move(why));
         const session::MemberId id = s.next_id++;
-        self->send(member, actors::frame_atom::value,
-                   protocol::encode_welcome({s.config.name, session::Role::kSpectator, id, 0.0}));
+        self->send(member, actors::deliver_atom::value,
+                   actors::WireFrame{protocol::encode_welcome({s.config.name, session::Role::kSpectator, id, 0.0})});
         auto& v = s.viewers[id];
         v.handle = member;
         seek(self, s, v, static_cast<double>(s.timeline->start_ns()));
@@ -104,7 +108,7 @@ caf::behavior replay_actor(caf::event_based_actor* self, ReplayConfig config, st
         return id;
       },
       [=](actors::leave_atom, session::MemberId id) { state->viewers.erase(id); },
-      [=](actors::replay_atom, session::MemberId id, const protocol::ReplayControl& m) {
+      [=](session::MemberId id, const protocol::ReplayControl& m) {
         auto& s = *state;
         const auto found = s.viewers.find(id);
         if (found == s.viewers.end()) return;
@@ -143,7 +147,7 @@ caf::behavior replay_actor(caf::event_based_actor* self, ReplayConfig config, st
             send_status(self, s, v);
             continue;
           }
-          for (auto& f : *frames) self->send(v.handle, actors::frame_atom::value, std::move(f.frame));
+          for (auto& f : *frames) self->send(v.handle, actors::deliver_atom::value, actors::WireFrame{std::move(f.frame)});
           if (next >= end) {
             v.playing = false;  // the end: paused there
             send_status(self, s, v);
@@ -154,12 +158,18 @@ caf::behavior replay_actor(caf::event_based_actor* self, ReplayConfig config, st
         }
         if (any_playing) arm_tick(self, s, false);
       },
-      [=](actors::control_atom, session::MemberId id, const protocol::TakeControl&) { refuse_in_replay(id, "take_control"); },
-      [=](actors::target_atom, session::MemberId id, const protocol::UserTarget&) { refuse_in_replay(id, "user_target"); },
-      [=](actors::goal_atom, session::MemberId id, const protocol::FinalGoal&) { refuse_in_replay(id, "final_goal"); },
-      [=](actors::drone_action_atom, session::MemberId id, const protocol::DroneAction&) { refuse_in_replay(id, "drone_action"); },
-      [=](actors::pose_atom, session::MemberId, const protocol::MemberPose&) {},  // nobody to show it to
+      [=](session::MemberId id, const protocol::TakeControl&) { refuse_in_replay(id, "take_control"); },
+      [=](session::MemberId id, const protocol::UserTarget&) { refuse_in_replay(id, "user_target"); },
+      [=](session::MemberId id, const protocol::FinalGoal&) { refuse_in_replay(id, "final_goal"); },
+      [=](session::MemberId id, const protocol::DroneAction&) { refuse_in_replay(id, "drone_action"); },
+      [=](session::MemberId, const protocol::MemberPose&) {},  // nobody to show it to
   };
+}
+
+}  // namespace
+
+actors::session_actor spawn_replay(caf::actor_system& system, ReplayConfig config, std::shared_ptr<ReplayTimeline> timeline) {
+  return system.spawn<caf::detached>(replay_fn, std::move(config), std::move(timeline));
 }
 
 }  // namespace flockxr::replay

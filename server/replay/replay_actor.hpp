@@ -2,7 +2,9 @@
 
 #include "replay/replay_timeline.hpp"
 
-#include <caf/all.hpp>
+#include "session/session_interface.hpp"
+
+#include <caf/fwd.hpp>
 
 #include <memory>
 #include <string>
@@ -17,13 +19,14 @@ struct ReplayConfig {
   double status_period_s = 0.25;  ///< ReplayStatus while playing [s]
 };
 
-/// Serves one recording to viewers with the session's protocol (actors/common/messages.hpp):
-/// (join, member, Hello) answers a member id, every viewer a spectator, whatever role it asked;
-/// (leave, id); (replay, id, ReplayControl) plays, pauses, seeks and sets the speed of that
-/// viewer's own playback. A viewer starts at the beginning, playing at 1x; a seek sends the
-/// state at that moment (the map rebuilt, the last team state, plan, ...) and goes on from
-/// there. Commands that would change a session (take_control, user_target, final_goal,
-/// drone_action) are refused with the reason. Reads the file: spawn it detached.
-caf::behavior replay_actor(caf::event_based_actor* self, ReplayConfig config, std::shared_ptr<ReplayTimeline> timeline);
+/// Spawns the actor that serves one recording to viewers as a session (session_actor): a join
+/// answers a member id, every viewer a spectator, whatever role it asked (a hello of another
+/// protocol version is refused with join_refusal::version_mismatch); (leave, id); (id,
+/// ReplayControl) plays, pauses, seeks and sets the speed of that viewer's own playback. A
+/// viewer starts at the beginning, playing at 1x; a seek sends the state at that moment (the map
+/// rebuilt, the last team state, plan, ...) and goes on from there. Commands that would change a
+/// session (take_control, user_target, final_goal, drone_action) are refused with the reason.
+/// Reads the file: spawned detached.
+actors::session_actor spawn_replay(caf::actor_system& system, ReplayConfig config, std::shared_ptr<ReplayTimeline> timeline);
 
 }  // namespace flockxr::replay

@@ -9,7 +9,7 @@
 
 namespace flockxr::replay {
 
-Result<std::map<std::string, caf::actor>> spawn_replays(caf::actor_system& system, const std::string& path) {
+Result<std::map<std::string, actors::session_actor>> spawn_replays(caf::actor_system& system, const std::string& path) {
   namespace fs = std::filesystem;
   std::error_code ec;
   std::vector<fs::path> files;
@@ -31,12 +31,12 @@ Result<std::map<std::string, caf::actor>> spawn_replays(caf::actor_system& syste
     if (!timeline) return timeline.error();
     opened.emplace_back(file, std::shared_ptr<ReplayTimeline>(std::move(*timeline)));
   }
-  std::map<std::string, caf::actor> out;
+  std::map<std::string, actors::session_actor> out;
   for (auto& [file, timeline] : opened) {
     ReplayConfig config;
     config.name = file.stem().string();
     config.recording = file.filename().string();
-    out[config.name] = system.spawn<caf::detached>(replay_actor, config, std::move(timeline));
+    out[config.name] = spawn_replay(system, config, std::move(timeline));
   }
   return out;
 }

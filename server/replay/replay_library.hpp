@@ -2,7 +2,9 @@
 
 #include "common/core/result.hpp"
 
-#include <caf/all.hpp>
+#include "session/session_interface.hpp"
+
+#include <caf/fwd.hpp>
 
 #include <map>
 #include <string>
@@ -13,6 +15,6 @@ namespace flockxr::replay {
 /// and served by its own replay actor (detached: it reads the file), by the name viewers join:
 /// the file's stem. An unreadable file is refused with its name and why (a torn one with the
 /// hint to recover it); a directory without recordings too.
-Result<std::map<std::string, caf::actor>> spawn_replays(caf::actor_system& system, const std::string& path);
+Result<std::map<std::string, actors::session_actor>> spawn_replays(caf::actor_system& system, const std::string& path);
 
 }  // namespace flockxr::replay

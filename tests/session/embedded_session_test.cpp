@@ -27,9 +27,9 @@ struct Observed {
   std::size_t team_states = 0, plans = 0, map_frames = 0;
 };
 
-caf::behavior observer(caf::event_based_actor*, std::shared_ptr<Observed> seen) {
-  return {[=](actors::frame_atom, const protocol::Frame& f) {
-    const auto* e = fb::GetEnvelope(f->data());
+actors::member_actor::behavior_type observer(std::shared_ptr<Observed> seen) {
+  return {[=](actors::deliver_atom, const actors::WireFrame& frame) {
+    const auto* e = fb::GetEnvelope(frame.bytes->data());
     std::lock_guard<std::mutex> lock(seen->mutex);
     switch (e->message_type()) {
       case fb::Message::ControlStatus:
@@ -71,7 +71,7 @@ CAF_TEST(an operator drags the embedded team toward the goal) {
   self->request(s.session, std::chrono::seconds(5), actors::join_atom::value, member, hello)
       .receive([&](session::MemberId m) { id = m; }, [&](caf::error& e) { CAF_FAIL(system.render(e)); });
   CAF_REQUIRE_NOT_EQUAL(id, 0u);
-  self->send(s.session, actors::control_atom::value, id, protocol::TakeControl{protocol::ControlAction::kAcquire, 0, 0});
+  self->send(s.session, id, protocol::TakeControl{protocol::ControlAction::kAcquire, 0, 0});
 
   const auto start = std::chrono::steady_clock::now();
   Eigen::Vector3d first = Eigen::Vector3d::Zero();
@@ -89,9 +89,9 @@ CAF_TEST(an operator drags the embedded team toward the goal) {
     }
     if (!have_first) continue;
     progress = bar.x() - first.x();
-    self->send(s.session, actors::control_atom::value, id, protocol::TakeControl{protocol::ControlAction::kKeepAlive, epoch, 0});
+    self->send(s.session, id, protocol::TakeControl{protocol::ControlAction::kKeepAlive, epoch, 0});
     const Eigen::Vector3d marker = bar + Eigen::Vector3d(1.0, 0.0, 0.0);
-    self->send(s.session, actors::target_atom::value, id, protocol::UserTarget{epoch, marker, Eigen::Vector3d(0.3, 0, 0)});
+    self->send(s.session, id, protocol::UserTarget{epoch, marker, Eigen::Vector3d(0.3, 0, 0)});
   }
   {
     std::lock_guard<std::mutex> lock(seen->mutex);

@@ -33,8 +33,8 @@ struct Inbox {
 };
 
 /// A member: keeps every frame the session sends it.
-caf::behavior recorder(caf::event_based_actor*, std::shared_ptr<Inbox> inbox) {
-  return {[=](frame_atom, const protocol::Frame& f) { inbox->frames.push_back(f); }};
+member_actor::behavior_type recorder(std::shared_ptr<Inbox> inbox) {
+  return {[=](deliver_atom, const WireFrame& f) { inbox->frames.push_back(f.bytes); }};
 }
 
 /// The team: keeps every marker (none: hold) and goal the session sends it.
@@ -63,7 +63,7 @@ map_actor::behavior_type snapshot_map(protocol::Frame snapshot) {
 struct fixture : test_coordinator_fixture<ActorSystemConfig> {
   std::shared_ptr<Inbox> team_inbox = std::make_shared<Inbox>();
   team_actor team = sys.spawn(team_recorder, team_inbox);
-  caf::actor session;
+  live_session_actor session;
 
   /// Delivers every message and fires the timers due now; never moves the clock (the tests
   /// do, with advance_time), unlike the fixture's run(), which fires every timer at once.
@@ -88,14 +88,15 @@ struct fixture : test_coordinator_fixture<ActorSystemConfig> {
     config.open_roles = {session::Role::kSpectator};
     config.status_period_s = 0.0;  // ticks are sent by the test
     config.geofence = std::make_pair(Eigen::Vector3d(-5, -5, 0), Eigen::Vector3d(10, 5, 3));
-    session = sys.spawn(session_actor, config, team, map_actor{});
+    session = spawn_session(sys, config, team, map_actor{});
     run();
   }
 
   struct Joined {
-    caf::actor handle;
+    member_actor handle;
     std::shared_ptr<Inbox> inbox;
     session::MemberId id = 0;
+    std::optional<JoinRefused> refusal;  ///< why the session refused the join
   };
 
   Joined join(session::Role role, const std::string& token, const std::string& name = "") {
@@ -110,12 +111,18 @@ struct fixture : test_coordinator_fixture<ActorSystemConfig> {
     self->send(session, join_atom::value, m.handle, hello);
     run();
     self->receive([&](session::MemberId id) { m.id = id; },
+                  [&](caf::error& e) {
+                    m.refusal = join_refused(e);
+                    CAF_REQUIRE(m.refusal.has_value());
+                    // As the member's gateway shows a refusal: one Error frame with its code and reason.
+                    m.inbox->frames.push_back(protocol::encode_error({error_code_of(m.refusal->refusal), m.refusal->reason}));
+                  },
                   caf::after(std::chrono::seconds(0)) >> [] { CAF_FAIL("the session did not answer the join"); });
     return m;
   }
 
   void control(const Joined& m, protocol::ControlAction action, std::uint64_t epoch = 0, std::uint64_t target = 0) {
-    self->send(session, control_atom::value, m.id, protocol::TakeControl{action, epoch, target});
+    self->send(session, m.id, protocol::TakeControl{action, epoch, target});
     run();
   }
 
@@ -137,6 +144,8 @@ CAF_TEST(members join with their role token and are refused with a reason otherw
   CAF_CHECK_NOT_EQUAL(spectator.id, 0u);
   const auto intruder = join(session::Role::kOperator, "guess");
   CAF_CHECK_EQUAL(intruder.id, 0u);
+  CAF_REQUIRE(intruder.refusal.has_value());  // a join_refusal error, not a magic member id
+  CAF_CHECK_EQUAL(static_cast<int>(intruder.refusal->refusal), static_cast<int>(join_refusal::unauthorized));
   const auto errors = intruder.inbox->of(fb::Message::Error);
   CAF_REQUIRE_EQUAL(errors.size(), 1u);
   CAF_CHECK_EQUAL(errors[0]->message_as_Error()->code(), fb::ErrorCode::Unauthorized);
@@ -149,13 +158,13 @@ CAF_TEST(only the holder moves the team and an old epoch is refused) {
   control(a, protocol::ControlAction::kAcquire);
   const auto epoch = epoch_seen(a);
   CAF_CHECK_EQUAL(epoch, epoch_seen(b));  // everyone sees the change
-  self->send(session, target_atom::value, a.id, protocol::UserTarget{epoch, Eigen::Vector3d(1, 2, 1), Eigen::Vector3d::Zero()});
+  self->send(session, a.id, protocol::UserTarget{epoch, Eigen::Vector3d(1, 2, 1), Eigen::Vector3d::Zero()});
   run();
   CAF_REQUIRE_EQUAL(team_inbox->markers.size(), 1u);
   CAF_CHECK(team_inbox->markers[0].has_value());
 
-  self->send(session, target_atom::value, b.id, protocol::UserTarget{epoch, Eigen::Vector3d(9, 9, 1), Eigen::Vector3d::Zero()});
-  self->send(session, target_atom::value, a.id, protocol::UserTarget{epoch - 1, Eigen::Vector3d(9, 9, 1), Eigen::Vector3d::Zero()});
+  self->send(session, b.id, protocol::UserTarget{epoch, Eigen::Vector3d(9, 9, 1), Eigen::Vector3d::Zero()});
+  self->send(session, a.id, protocol::UserTarget{epoch - 1, Eigen::Vector3d(9, 9, 1), Eigen::Vector3d::Zero()});
   run();
   CAF_CHECK_EQUAL(team_inbox->markers.size(), 1u);  // nothing bad reached the team
   CAF_CHECK_EQUAL(b.inbox->of(fb::Message::Error).back()->message_as_Error()->code(), fb::ErrorCode::NotHolder);
@@ -250,7 +259,7 @@ CAF_TEST(a lease that goes stale while a takeover is pending goes to the request
   const auto a = join(session::Role::kOperator, "op-secret", "ada");
   const auto b = join(session::Role::kOperator, "op-secret", "bob");
   control(a, protocol::ControlAction::kAcquire);
-  self->send(session, target_atom::value, a.id, protocol::UserTarget{epoch_seen(a), Eigen::Vector3d(1, 2, 1), Eigen::Vector3d::Zero()});
+  self->send(session, a.id, protocol::UserTarget{epoch_seen(a), Eigen::Vector3d(1, 2, 1), Eigen::Vector3d::Zero()});
   control(b, protocol::ControlAction::kRequestTakeover);
   wait(std::chrono::milliseconds(2050));  // a's keep-alives stopped
   const auto* status = b.inbox->of(fb::Message::ControlStatus).back()->message_as_ControlStatus();
@@ -259,7 +268,7 @@ CAF_TEST(a lease that goes stale while a takeover is pending goes to the request
   CAF_CHECK(!status->has_request());
   CAF_REQUIRE(!team_inbox->markers.empty());
   CAF_CHECK(!team_inbox->markers.back().has_value());  // a's marker no longer pulls the team
-  self->send(session, target_atom::value, b.id, protocol::UserTarget{status->epoch(), Eigen::Vector3d(2, 2, 1), Eigen::Vector3d::Zero()});
+  self->send(session, b.id, protocol::UserTarget{status->epoch(), Eigen::Vector3d(2, 2, 1), Eigen::Vector3d::Zero()});
   run();
   CAF_CHECK(team_inbox->markers.back().has_value());
   CAF_CHECK(b.inbox->of(fb::Message::Error).empty());
@@ -283,7 +292,7 @@ CAF_TEST(a final goal from the holder reaches the team and every member) {
   const auto a = join(session::Role::kOperator, "op-secret", "ada");
   const auto watcher = join(session::Role::kSpectator, "");
   control(a, protocol::ControlAction::kAcquire);
-  self->send(session, goal_atom::value, a.id, protocol::FinalGoal{epoch_seen(a), Eigen::Vector3d(5.5, -0.1, 1)});
+  self->send(session, a.id, protocol::FinalGoal{epoch_seen(a), Eigen::Vector3d(5.5, -0.1, 1)});
   run();
   CAF_REQUIRE_EQUAL(team_inbox->goals.size(), 1u);
   CAF_CHECK_EQUAL(watcher.inbox->of(fb::Message::FinalGoal).size(), 1u);
@@ -292,9 +301,9 @@ CAF_TEST(a final goal from the holder reaches the team and every member) {
 CAF_TEST(markers and goals outside the geofence are refused) {
   const auto a = join(session::Role::kOperator, "op-secret", "ada");
   control(a, protocol::ControlAction::kAcquire);
-  self->send(session, target_atom::value, a.id,
+  self->send(session, a.id,
              protocol::UserTarget{epoch_seen(a), Eigen::Vector3d(50, 0, 1), Eigen::Vector3d::Zero()});
-  self->send(session, goal_atom::value, a.id, protocol::FinalGoal{epoch_seen(a), Eigen::Vector3d(0, 0, 9)});
+  self->send(session, a.id, protocol::FinalGoal{epoch_seen(a), Eigen::Vector3d(0, 0, 9)});
   run();
   CAF_CHECK(team_inbox->markers.empty() || !team_inbox->markers.back().has_value());
   CAF_CHECK(team_inbox->goals.empty());
@@ -310,7 +319,7 @@ CAF_TEST(members see each other and their markers but a pose never moves the tea
   protocol::MemberPose pose;
   pose.head = protocol::HeadPose{Eigen::Vector3d(0, -2, 1.6), Eigen::Vector4d(0, 0, 0, 1)};
   pose.marker = Eigen::Vector3d(1.5, 0.5, 1.0);
-  self->send(session, pose_atom::value, a.id, pose);
+  self->send(session, a.id, pose);
   wait(std::chrono::milliseconds(100));  // members_period_s
   const auto lists = b.inbox->of(fb::Message::Members);
   CAF_REQUIRE(!lists.empty());
@@ -344,14 +353,14 @@ CAF_TEST(a joining member gets the current goal then the goals set later) {
   config.name = "lab";
   config.status_period_s = 0.0;
   config.goal = Eigen::Vector3d(5.5, -0.1, 1.0);
-  session = sys.spawn(session_actor, config, team, map_actor{});
+  session = spawn_session(sys, config, team, map_actor{});
   run();
   const auto a = join(session::Role::kOperator, "");
   auto goals = a.inbox->of(fb::Message::FinalGoal);
   CAF_REQUIRE_EQUAL(goals.size(), 1u);
   CAF_CHECK_EQUAL(goals[0]->message_as_FinalGoal()->position()->x(), 5.5f);
   control(a, protocol::ControlAction::kAcquire);
-  self->send(session, goal_atom::value, a.id, protocol::FinalGoal{epoch_seen(a), Eigen::Vector3d(2, 1, 1)});
+  self->send(session, a.id, protocol::FinalGoal{epoch_seen(a), Eigen::Vector3d(2, 1, 1)});
   run();
   const auto late = join(session::Role::kSpectator, "");
   goals = late.inbox->of(fb::Message::FinalGoal);
@@ -365,7 +374,7 @@ CAF_TEST(a new member gets the map snapshot before any delta and no delta the sn
   SessionConfig config;
   config.name = "lab";
   config.status_period_s = 0.0;
-  session = sys.spawn(session_actor, config, team, fake_map);
+  session = spawn_session(sys, config, team, fake_map);
   run();
   auto inbox = std::make_shared<Inbox>();
   const auto member = sys.spawn(recorder, inbox);
@@ -395,7 +404,7 @@ CAF_TEST(a session with tokens refuses a role without one unless it is listed op
   config.name = "lab";
   config.status_period_s = 0.0;
   config.tokens[session::Role::kOperator] = "op-secret";  // the admin token forgotten
-  session = sys.spawn(session_actor, config, team, map_actor{});
+  session = spawn_session(sys, config, team, map_actor{});
   run();
   const auto admin = join(session::Role::kAdmin, "");
   CAF_CHECK_EQUAL(admin.id, 0u);
@@ -409,7 +418,7 @@ CAF_TEST(a session with tokens refuses a role without one unless it is listed op
   CAF_CHECK_NOT_EQUAL(join(session::Role::kOperator, "op-secret").id, 0u);
 
   config.open_roles = {session::Role::kSpectator};
-  session = sys.spawn(session_actor, config, team, map_actor{});
+  session = spawn_session(sys, config, team, map_actor{});
   run();
   CAF_CHECK_NOT_EQUAL(join(session::Role::kSpectator, "").id, 0u);
   CAF_CHECK_EQUAL(join(session::Role::kAdmin, "").id, 0u);
@@ -447,21 +456,21 @@ CAF_TEST(only an admin may ask a drone autopilot for an action and operators and
     asked->push_back(a);
     return a.drone_id == "drone0" ? std::string() : "no drone '" + a.drone_id + "'";
   };
-  session = sys.spawn(session_actor, config, team, map_actor{});
+  session = spawn_session(sys, config, team, map_actor{});
   run();
   const auto op = join(session::Role::kOperator, "op-secret");
   const auto spectator = join(session::Role::kSpectator, "");
   const auto admin = join(session::Role::kAdmin, "admin-secret");
   for (const auto* m : {&op, &spectator}) {
-    self->send(session, drone_action_atom::value, m->id, protocol::DroneAction{"drone0", protocol::DroneActionKind::kArm});
+    self->send(session, m->id, protocol::DroneAction{"drone0", protocol::DroneActionKind::kArm});
     run();
     const auto errors = m->inbox->of(fb::Message::Error);
     CAF_REQUIRE_EQUAL(errors.size(), 1u);
     CAF_CHECK_EQUAL(errors[0]->message_as_Error()->code(), fb::ErrorCode::Unauthorized);
   }
   CAF_CHECK(asked->empty());
-  self->send(session, drone_action_atom::value, admin.id, protocol::DroneAction{"drone0", protocol::DroneActionKind::kOffboard});
-  self->send(session, drone_action_atom::value, admin.id, protocol::DroneAction{"drone9", protocol::DroneActionKind::kArm});
+  self->send(session, admin.id, protocol::DroneAction{"drone0", protocol::DroneActionKind::kOffboard});
+  self->send(session, admin.id, protocol::DroneAction{"drone9", protocol::DroneActionKind::kArm});
   run();
   CAF_REQUIRE_EQUAL(asked->size(), 2u);
   CAF_CHECK((*asked)[0].action == protocol::DroneActionKind::kOffboard);
@@ -489,15 +498,15 @@ CAF_TEST(an observer sees every broadcast and every command with who sent it and
   config.name = "lab";
   config.status_period_s = 0.0;
   config.observer = seen;
-  session = sys.spawn(session_actor, config, team, map_actor{});
+  session = spawn_session(sys, config, team, map_actor{});
   run();
   const auto a = join(session::Role::kOperator, "", "ada");
   const auto b = join(session::Role::kSpectator, "", "bob");
   control(a, protocol::ControlAction::kAcquire);
   control(b, protocol::ControlAction::kAcquire);
   const auto epoch = epoch_seen(a);
-  self->send(session, target_atom::value, a.id, protocol::UserTarget{epoch, Eigen::Vector3d(1, 2, 1), Eigen::Vector3d::Zero()});
-  self->send(session, target_atom::value, a.id, protocol::UserTarget{epoch - 1, Eigen::Vector3d(1, 2, 1), Eigen::Vector3d::Zero()});
+  self->send(session, a.id, protocol::UserTarget{epoch, Eigen::Vector3d(1, 2, 1), Eigen::Vector3d::Zero()});
+  self->send(session, a.id, protocol::UserTarget{epoch - 1, Eigen::Vector3d(1, 2, 1), Eigen::Vector3d::Zero()});
   run();
 
   CAF_REQUIRE_EQUAL(seen->commands.size(), 4u);
@@ -526,6 +535,34 @@ CAF_TEST(an observer sees every broadcast and every command with who sent it and
     if (protocol::server_message_of(f) == protocol::ServerMessage::kControlStatus) statuses.push_back(f);
   CAF_REQUIRE_EQUAL(statuses.size(), broadcast_to_a.size());
   for (std::size_t i = 0; i < statuses.size(); ++i) CAF_CHECK(*statuses[i] == *broadcast_to_a[i]);
+}
+
+CAF_TEST(a join is answered with a welcome to the member and its id to the joiner) {
+  auto inbox = std::make_shared<Inbox>();
+  member_actor member = sys.spawn(recorder, inbox);
+  protocol::Hello hello;
+  hello.session = "lab";
+  hello.role = session::Role::kOperator;
+  hello.token = "op-secret";
+  self->send(session, join_atom::value, member, hello);
+  expect((join_atom, member_actor, protocol::Hello), from(self).to(session).with(join_atom::value, member, hello));
+  expect((deliver_atom, WireFrame), from(session).to(member).with(deliver_atom::value, _));
+  CAF_REQUIRE_EQUAL(inbox->of(fb::Message::Welcome).size(), 1u);
+  expect((session::MemberId), from(session).to(self).with(inbox->of(fb::Message::Welcome)[0]->message_as_Welcome()->member_id()));
+  run();
+}
+
+CAF_TEST(a user_target of the holder goes through the session to the team as its marker) {
+  const auto a = join(session::Role::kOperator, "op-secret", "ada");
+  control(a, protocol::ControlAction::kAcquire);
+  const protocol::UserTarget target{epoch_seen(a), Eigen::Vector3d(1, 2, 1), Eigen::Vector3d(0.5, 0, 0)};
+  caf::send_as(a.handle, session, a.id, target);
+  expect((session::MemberId, protocol::UserTarget), from(a.handle).to(session).with(a.id, target));
+  expect((marker_atom, team::Marker), from(session).to(team).with(marker_atom::value, _));
+  CAF_REQUIRE_EQUAL(team_inbox->markers.size(), 1u);
+  CAF_CHECK_EQUAL(team_inbox->markers[0]->p, target.position);
+  CAF_CHECK_EQUAL(team_inbox->markers[0]->v, target.velocity);
+  run();
 }
 
 CAF_TEST_FIXTURE_SCOPE_END()

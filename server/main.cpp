@@ -201,8 +201,8 @@ int main(int argc, char** argv) {
 
   std::vector<server::EmbeddedSession> sessions;
   std::vector<std::shared_ptr<recording::SessionRecorder>> recorders;
-  std::map<std::string, caf::actor> by_name;
-  std::map<std::string, caf::actor> session_of_drone;  // the px4 drones' sessions, for their reports
+  std::map<std::string, actors::session_actor> by_name;
+  std::map<std::string, actors::live_session_actor> session_of_drone;  // the px4 drones' sessions, for their reports
   for (const auto& entry : config.sessions) {
     auto session_config = entry.session;
     std::set<std::string> linked;

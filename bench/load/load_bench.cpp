@@ -208,7 +208,7 @@ int main(int argc, char** argv) {
   const auto actors = server::spawn_embedded_session(system, sc, session);
   server::NetConfig net;
   net.port = 0;
-  const std::map<std::string, caf::actor> sessions{{"paper", actors.session}};
+  const std::map<std::string, flockxr::actors::session_actor> sessions{{"paper", actors.session}};
   server::WsServer web(flockxr::actors::session_names(sessions),
                        flockxr::actors::member_gateways(system, {sessions, net.max_refused_hellos}), net);
   const auto started = web.start();

@@ -31,7 +31,7 @@ struct ServerStack {
     session.open_roles = {session::Role::kSpectator};
     actors = server::spawn_embedded_session(system, *loaded.scenario, session);
     net.port = 0;
-    const std::map<std::string, caf::actor> sessions{{"paper", actors.session}};
+    const std::map<std::string, actors::session_actor> sessions{{"paper", actors.session}};
     web = std::make_unique<server::WsServer>(actors::session_names(sessions),
                                              actors::member_gateways(system, {sessions, net.max_refused_hellos}), net);
     const auto started = web->start();

@@ -131,11 +131,11 @@ int main(int argc, char** argv) {
   }
 
   auto loaded = config_path.empty() ? server::default_server_config(scenario_path) : server::load_server_config(config_path);
-  if (!loaded.config) {
-    log::error("server", loaded.error);
+  if (!loaded) {
+    log::error("server", loaded.error().reason);
     return 2;
   }
-  server::ServerConfig& config = *loaded.config;
+  server::ServerConfig& config = *loaded;
   if (!address.empty()) config.net.address = address;
   if (port >= 0) config.net.port = static_cast<unsigned short>(port);
   if (!web_root.empty()) config.net.web_root = web_root;
@@ -164,8 +164,8 @@ int main(int argc, char** argv) {
     for (const auto& d : entry.scenario.drones)
       if (d.link == sim::DroneLink::kDds && !link && link_error.empty()) {
         auto opened = dds::DdsLink::open({config.dds_domain, {config.dds_multicast_discovery, config.dds_peers}, config.dds_limits});
-        if (auto* why = std::get_if<std::string>(&opened)) link_error = *why;
-        else link = std::move(std::get<std::unique_ptr<dds::DdsLink>>(opened));
+        if (!opened) link_error = opened.error().reason;
+        else link = std::move(opened).value();
       }
   if (!link_error.empty()) {
     log::error("dds", link_error);
@@ -174,11 +174,12 @@ int main(int argc, char** argv) {
   const server::RemoteDroneSpawner remote = [&](std::size_t index, const sim::DroneSpawn& spawn, actors::team_actor team,
                                                 actors::map_actor map) {
     actors::remote_drone_actor actor;
-    link_error = link->add_drone(spawn, [&](dds::CommandSink sink) {
+    const auto added = link->add_drone(spawn, [&](dds::CommandSink sink) {
       actor = actors::spawn_remote_drone(system, actors::RemoteDroneConfig{index, spawn.id, std::move(sink)}, team, map);
       return actor;
     });
-    return link_error.empty() ? actors::drone_actor(actor) : actors::drone_actor{};
+    if (!added) link_error = added.error().reason;
+    return added ? actors::drone_actor(actor) : actors::drone_actor{};
   };
 
   // Recordings open before any session starts: a directory that cannot be written stops the server here.
@@ -214,7 +215,8 @@ int main(int argc, char** argv) {
         if (!linked.count(a.drone_id)) return "no drone '" + a.drone_id + "' over DDS in this session";
         constexpr dds::Px4Action kActions[] = {dds::Px4Action::kArm, dds::Px4Action::kDisarm, dds::Px4Action::kOffboard,
                                                dds::Px4Action::kHold};
-        return link->px4_action(a.drone_id, kActions[static_cast<std::size_t>(a.action)]);
+        const auto sent = link->px4_action(a.drone_id, kActions[static_cast<std::size_t>(a.action)]);
+        return sent ? std::string() : sent.error().reason;
       };
     std::shared_ptr<recording::SessionRecorder> recorder = recorder_of[entry.session.name];
     if (recorder) {

@@ -6,7 +6,8 @@ add_library(flockxr_test_support STATIC support/clouds.cpp support/scans.cpp)
 target_include_directories(flockxr_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(flockxr_test_support PUBLIC flockxr::map flockxr::sim PRIVATE flockxr::options)
 
-add_executable(flockxr_map_tests map/occupancy_map_test.cpp map/change_journal_test.cpp map/distance_field_test.cpp)
+add_executable(flockxr_map_tests map/occupancy_map_test.cpp map/change_journal_test.cpp map/distance_field_test.cpp
+  common/result_test.cpp)
 target_link_libraries(flockxr_map_tests PRIVATE flockxr::map flockxr_test_support flockxr_doctest_main flockxr::options)
 doctest_discover_tests(flockxr_map_tests TEST_PREFIX "map: ")
 

@@ -2,4 +2,4 @@
 flockxr_add_core(planner
   SOURCES core/primitive.cpp core/trajectory.cpp core/cost_terms.cpp core/heuristic.cpp
           core/reachable_space.cpp core/planner.cpp
-  DEPENDS flockxr::map)
+  DEPENDS flockxr::map flockxr::result)

@@ -11,5 +11,5 @@ find_package(yaml-cpp REQUIRED)
 flockxr_add_core(scenario
   SOURCES scenario/scenario.cpp scenario/scenario_base.cpp scenario/drone_entry.cpp scenario/ros_names.cpp
     scenario/scenario_run.cpp
-  DEPENDS flockxr::sim flockxr::map flockxr::planner flockxr::team)
+  DEPENDS flockxr::sim flockxr::map flockxr::planner flockxr::team flockxr::result)
 target_link_libraries(flockxr_scenario PRIVATE yaml-cpp)

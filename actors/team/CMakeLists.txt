@@ -4,4 +4,4 @@
 flockxr_add_core(team
   SOURCES core/cohesion.cpp core/neighbor_grid.cpp core/team_controller.cpp core/obstacle_standoff.cpp core/separation.cpp core/control_loop.cpp
           core/replanning.cpp core/control_round.cpp
-  DEPENDS flockxr::admittance)
+  DEPENDS flockxr::admittance flockxr::result)

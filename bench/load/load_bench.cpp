@@ -156,11 +156,11 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   auto loaded = sim::load_scenario(FLOCKXR_DEFAULT_SCENARIO);
-  if (!loaded.scenario) {
-    std::fprintf(stderr, "flockxr-load: %s\n", loaded.error.c_str());
+  if (!loaded) {
+    std::fprintf(stderr, "flockxr-load: %s\n", loaded.error().reason.c_str());
     return 2;
   }
-  sim::Scenario sc = std::move(*loaded.scenario);
+  sim::Scenario sc = std::move(loaded).value();
   sc.drones.clear();
   for (int i = 0; i < drones; ++i) {  // a lattice of d_ref spacing behind the start
     sim::DroneSpawn spawn;

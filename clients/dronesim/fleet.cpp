@@ -31,16 +31,16 @@ double percentile(std::vector<double> v, double q) {
 
 }  // namespace
 
-std::variant<std::unique_ptr<Fleet>, std::string> Fleet::open(FleetConfig config) {
+Result<std::unique_ptr<Fleet>> Fleet::open(FleetConfig config) {
   auto p = dds::make_participant(config.domain);
-  if (auto* why = std::get_if<std::string>(&p)) return *why;
-  std::unique_ptr<Fleet> fleet(new Fleet(std::move(config), std::move(std::get<dds::Entity>(p))));
+  if (!p) return p.error();
+  std::unique_ptr<Fleet> fleet(new Fleet(std::move(config), std::move(p).value()));
   for (const std::size_t i : fleet->config_.drones)
-    if (auto why = fleet->add(fleet->config_.scenario.drones.at(i), i); !why.empty()) return why;
+    if (const auto added = fleet->add(fleet->config_.scenario.drones.at(i), i); !added) return added.error();
   return fleet;
 }
 
-std::string Fleet::add(const sim::DroneSpawn& spawn, std::size_t index) {
+Result<void> Fleet::add(const sim::DroneSpawn& spawn, std::size_t index) {
   const dds_entity_t pp = participant_.get();
   const auto& link = spawn.dds;
   sim::DroneState start;
@@ -79,7 +79,7 @@ std::string Fleet::add(const sim::DroneSpawn& spawn, std::size_t index) {
   d->cloud = dds::make_writer(pp, dds::cloud_type(), dds::dds_topic(link.cloud_topic), dds::Profile::kSensorData);
   made.push_back(d->cloud);
   for (dds_entity_t e : made)
-    if (e < 0) return "drone '" + spawn.id + "': cannot create its DDS reader or writer: " + dds_strretcode(e);
+    if (e < 0) return io_error("drone '" + spawn.id + "': cannot create its DDS reader or writer: " + dds_strretcode(e));
   const auto base = kPerDrone * static_cast<dds_attach_t>(drones_.size());
   dds_waitset_attach(waitset_.get(), dds_create_readcondition(d->cmd, DDS_ANY_STATE), base);
   if (px4) {
@@ -87,7 +87,7 @@ std::string Fleet::add(const sim::DroneSpawn& spawn, std::size_t index) {
     dds_waitset_attach(waitset_.get(), dds_create_readcondition(d->px4_command, DDS_ANY_STATE), base + 2);
   }
   drones_.push_back(std::move(d));
-  return "";
+  return {};
 }
 
 Fleet::Fleet(FleetConfig config, dds::Entity participant)

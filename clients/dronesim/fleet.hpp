@@ -12,7 +12,6 @@
 #include <memory>
 #include <random>
 #include <string>
-#include <variant>
 #include <vector>
 
 namespace flockxr::dronesim {
@@ -44,7 +43,8 @@ struct FleetConfig {
 /// drones step on a fixed period between them.
 class Fleet {
  public:
-  static std::variant<std::unique_ptr<Fleet>, std::string> open(FleetConfig config);
+  /// The fleet on its own participant with every drone's readers and writers, or why DDS refused (kIo).
+  static Result<std::unique_ptr<Fleet>> open(FleetConfig config);
   ~Fleet();
 
   /// Flies until `stop` is set or `run_for_s` [s] has passed (0: no limit).
@@ -76,7 +76,7 @@ class Fleet {
   };
 
   Fleet(FleetConfig config, dds::Entity participant);
-  std::string add(const sim::DroneSpawn& spawn, std::size_t index);
+  Result<void> add(const sim::DroneSpawn& spawn, std::size_t index);
   void take_commands(Drone& d, double now_s);
   void take_px4_inputs(Drone& d, double now_s);
   void publish_px4_status(Drone& d);

@@ -56,12 +56,12 @@ int main(int argc, char** argv) {
   log::set_level(*log::parse_level(log_level));
 
   auto loaded = sim::load_scenario(scenario_path);
-  if (!loaded.scenario) {
-    log::error("dronesim", loaded.error);
+  if (!loaded) {
+    log::error("dronesim", loaded.error().reason);
     return 2;
   }
   dronesim::FleetConfig config;
-  config.scenario = std::move(*loaded.scenario);
+  config.scenario = std::move(loaded).value();
   config.world = config.scenario.world;
   config.domain = domain;
   config.failsafe_timeout_s = failsafe_s;
@@ -69,11 +69,11 @@ int main(int argc, char** argv) {
   config.px4_preflight_done = px4_preflight;
   if (!world_path.empty()) {
     auto other = sim::load_scenario(world_path);
-    if (!other.scenario) {
-      log::error("dronesim", other.error);
+    if (!other) {
+      log::error("dronesim", other.error().reason);
       return 2;
     }
-    config.world = other.scenario->world;
+    config.world = other->world;
   }
   const auto& spawns = config.scenario.drones;
   const auto wanted = split(drone_list);
@@ -93,11 +93,11 @@ int main(int argc, char** argv) {
   }
 
   auto opened = dronesim::Fleet::open(config);
-  if (auto* why = std::get_if<std::string>(&opened)) {
-    log::error("dds", *why);
+  if (!opened) {
+    log::error("dds", opened.error().reason);
     return 1;
   }
-  auto& fleet = *std::get<std::unique_ptr<dronesim::Fleet>>(opened);
+  auto& fleet = **opened;
   std::cout << "flockxr-dronesim: " << config.drones.size() << " drones (";
   for (std::size_t k = 0; k < config.drones.size(); ++k)
     std::cout << (k ? ", " : "") << spawns[config.drones[k]].id << " " << sim::to_string(spawns[config.drones[k]].dds.profile);

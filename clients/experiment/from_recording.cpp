@@ -17,20 +17,18 @@ namespace {
 /// The scenario the session ran: the recording's attachment, else the file given.
 Result<sim::Scenario> scenario_of(const SessionRecording& recording, const FromRecordingOptions& options,
                                   FromRecordingReport& report) {
-  sim::ScenarioResult loaded;
   if (recording.scenario_yaml()) {
-    loaded = sim::parse_scenario(*recording.scenario_yaml(), recording.path() + " (attachment " + kScenarioAttachment + ")");
+    auto loaded = sim::parse_scenario(*recording.scenario_yaml(), recording.path() + " (attachment " + kScenarioAttachment + ")");
     report.scenario_source = std::string("the recording's ") + kScenarioAttachment;
     report.scenario_path_ignored = options.scenario_path.has_value();
-  } else if (options.scenario_path) {
-    loaded = sim::load_scenario(*options.scenario_path);
-    report.scenario_source = *options.scenario_path;
-  } else {
-    return Error{ErrorKind::kNotFound, recording.path() + ": the recording has no " + kScenarioAttachment +
-                                           " attachment: pass --scenario FILE, the scenario the session ran"};
+    return loaded;
   }
-  if (!loaded.scenario) return invalid_input(loaded.error);
-  return std::move(*loaded.scenario);
+  if (options.scenario_path) {
+    report.scenario_source = *options.scenario_path;
+    return sim::load_scenario(*options.scenario_path);
+  }
+  return Error{ErrorKind::kNotFound, recording.path() + ": the recording has no " + kScenarioAttachment +
+                                         " attachment: pass --scenario FILE, the scenario the session ran"};
 }
 
 /// The same metric values, NaN equal to NaN.

@@ -85,11 +85,11 @@ int main(int argc, char** argv) {
   std::optional<sim::Scenario> scenario;
   if (!o.script_path.empty()) {
     auto loaded = sim::load_scenario(o.script_path);
-    if (!loaded.scenario) {
-      std::cerr << "flockxr-client: " << loaded.error << "\n";
+    if (!loaded) {
+      std::cerr << "flockxr-client: " << loaded.error().reason << "\n";
       return client::kExitUsage;
     }
-    scenario = std::move(loaded.scenario);
+    scenario = std::move(loaded).value();
   }
   o.hello.session = client::session_to_join(o, scenario ? &*scenario : nullptr);
   if (scenario && !o.quiet)

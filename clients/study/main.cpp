@@ -210,11 +210,11 @@ int main(int argc, char** argv) {
   }
 
   const auto loaded = sim::load_scenario(scenario_path);
-  if (!loaded.scenario) {
-    std::cerr << "flockxr-study: " << loaded.error << "\n";
+  if (!loaded) {
+    std::cerr << "flockxr-study: " << loaded.error().reason << "\n";
     return 2;
   }
-  const sim::Scenario& base = *loaded.scenario;
+  const sim::Scenario& base = *loaded;
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
   if (ec) {

@@ -223,9 +223,9 @@ ServerConfig parse(const YAML::Node& root_node, const std::filesystem::path& fol
     s.finish();
     const std::filesystem::path scenario = folder / e.scenario_path;
     auto loaded = sim::load_scenario(scenario.string());
-    if (!loaded.scenario) throw ConfigError("sessions[" + std::to_string(i) + "].scenario: " + loaded.error);
+    if (!loaded) throw ConfigError("sessions[" + std::to_string(i) + "].scenario: " + loaded.error().reason);
     e.scenario_path = scenario.string();
-    e.scenario = std::move(*loaded.scenario);
+    e.scenario = std::move(loaded).value();
     for (const auto& d : e.scenario.drones)
       if (d.link == sim::DroneLink::kDds && !dds_ids.insert(d.id).second)
         throw ConfigError("sessions[" + std::to_string(i) + "]: the DDS drone '" + d.id + "' is in another session too");
@@ -237,37 +237,30 @@ ServerConfig parse(const YAML::Node& root_node, const std::filesystem::path& fol
 
 }  // namespace
 
-ServerConfigResult load_server_config(const std::string& path) {
-  ServerConfigResult r;
+Result<ServerConfig> load_server_config(const std::string& path) {
   try {
-    r.config = parse(YAML::LoadFile(path), std::filesystem::path(path).parent_path());
+    return parse(YAML::LoadFile(path), std::filesystem::path(path).parent_path());
   } catch (const ConfigError& e) {
-    r.error = path + ": " + e.what();
+    return invalid_input(path + ": " + e.what());
   } catch (const YAML::BadFile&) {
-    r.error = path + ": cannot be opened";
+    return io_error(path + ": cannot be opened");
   } catch (const YAML::Exception& e) {
-    r.error = path + ": " + e.what();
+    return invalid_input(path + ": " + e.what());
   }
-  return r;
 }
 
-ServerConfigResult default_server_config(const std::string& scenario_path) {
-  ServerConfigResult r;
+Result<ServerConfig> default_server_config(const std::string& scenario_path) {
   auto loaded = sim::load_scenario(scenario_path);
-  if (!loaded.scenario) {
-    r.error = loaded.error;
-    return r;
-  }
+  if (!loaded) return loaded.error();
   ServerConfig c;
   SessionEntry e;
-  e.session.name = sim::default_session_name(*loaded.scenario, scenario_path);
+  e.session.name = sim::default_session_name(*loaded, scenario_path);
   for (const auto& [key, role] : kRoles)
     if (const auto env = env_token(e.session.name, key); !env.empty()) e.session.tokens[role] = env;
   e.scenario_path = scenario_path;
-  e.scenario = std::move(*loaded.scenario);
+  e.scenario = std::move(loaded).value();
   c.sessions.push_back(std::move(e));
-  r.config = std::move(c);
-  return r;
+  return c;
 }
 
 std::vector<std::string> describe_access(const ServerConfig& config) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "common/core/result.hpp"
 #include "drone/core/link_codec.hpp"
 #include "net/ws_server.hpp"
 #include "recording/recording_config.hpp"
@@ -35,22 +36,19 @@ struct ServerConfig {
   std::vector<SessionEntry> sessions;
 };
 
-/// Reads a server configuration; the error names the key and the line. Scenario paths are
+/// Reads a server configuration, or the Error that prevented it: its reason names the key and
+/// the line (kInvalidInput; a file that cannot be opened: kIo). Scenario paths are
 /// relative to the configuration file. Tokens may also come from the environment:
 /// FLOCKXR_<SESSION>_<ROLE>_TOKEN (upper case) overrides the file. When any role of a session
 /// has a token, the roles without one are refused unless the session lists them under
 /// `open:`. A DDS drone's id names its topics, so it must be unique across sessions.
-struct ServerConfigResult {
-  std::optional<ServerConfig> config;
-  std::string error;
-};
-ServerConfigResult load_server_config(const std::string& path);
+Result<ServerConfig> load_server_config(const std::string& path);
 
 /// The default when no file is given: one session on 127.0.0.1:8080 that flies the scenario
 /// at `scenario_path`, named after it (sim::default_session_name: its `name:`, else the file's
 /// stem; paper.yaml: "paper"), open to all unless FLOCKXR_<SESSION>_<ROLE>_TOKEN gives a role a
 /// token (then the roles without one are closed: without a file no role can be listed open).
-ServerConfigResult default_server_config(const std::string& scenario_path);
+Result<ServerConfig> default_server_config(const std::string& scenario_path);
 
 /// One line per session saying which roles anyone may join without a token, for the start
 /// banner (e.g. "session 'paper': open to anyone as spectator, operator, admin (no token set)").

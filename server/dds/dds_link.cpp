@@ -43,10 +43,10 @@ double steady_now_s() { return std::chrono::duration<double>(std::chrono::steady
 
 }  // namespace
 
-std::variant<std::unique_ptr<DdsLink>, std::string> DdsLink::open(const DdsLinkConfig& config) {
+Result<std::unique_ptr<DdsLink>> DdsLink::open(const DdsLinkConfig& config) {
   auto p = make_participant(config.domain, config.discovery);
-  if (auto* why = std::get_if<std::string>(&p)) return *why;
-  return std::unique_ptr<DdsLink>(new DdsLink(config, std::move(std::get<Entity>(p))));
+  if (!p) return p.error();
+  return std::unique_ptr<DdsLink>(new DdsLink(config, std::move(p).value()));
 }
 
 DdsLink::DdsLink(const DdsLinkConfig& config, Entity participant)
@@ -57,8 +57,8 @@ DdsLink::DdsLink(const DdsLinkConfig& config, Entity participant)
 
 DdsLink::~DdsLink() { stop(); }
 
-std::string DdsLink::add_drone(const sim::DroneSpawn& spawn, const std::function<actors::remote_drone_actor(CommandSink)>& spawn_actor) {
-  if (thread_.joinable()) return "the DDS link is already running";
+Result<void> DdsLink::add_drone(const sim::DroneSpawn& spawn, const std::function<actors::remote_drone_actor(CommandSink)>& spawn_actor) {
+  if (thread_.joinable()) return Error{ErrorKind::kRefused, "the DDS link is already running"};
   const std::string& id = spawn.id;
   const auto& link = spawn.dds;
   auto d = std::make_unique<Drone>();
@@ -84,7 +84,7 @@ std::string DdsLink::add_drone(const sim::DroneSpawn& spawn, const std::function
     made.insert(made.end(), {d->px4_heartbeat, d->px4_command, d->px4_ack, d->px4_status});
   }
   for (dds_entity_t e : made)
-    if (e < 0) return "drone '" + id + "': cannot create its DDS reader or writer: " + dds_strretcode(e);
+    if (e < 0) return io_error("drone '" + id + "': cannot create its DDS reader or writer: " + dds_strretcode(e));
   d->odom_tap = TapEndpoint(id, link.odom_topic, px4 ? px4::odometry_type() : odometry_type());
   d->cloud_tap = TapEndpoint(id, link.cloud_topic, cloud_type());
   d->cmd_tap = TapEndpoint(id, link.cmd_topic, px4 ? px4::setpoint_type() : command_type());
@@ -125,14 +125,14 @@ std::string DdsLink::add_drone(const sim::DroneSpawn& spawn, const std::function
   }
   d->actor = spawn_actor(std::move(sink));
   drones_.push_back(std::move(d));
-  return "";
+  return {};
 }
 
-std::string DdsLink::px4_action(const std::string& id, Px4Action action) {
+Result<void> DdsLink::px4_action(const std::string& id, Px4Action action) {
   const auto it = std::find_if(drones_.begin(), drones_.end(), [&](const auto& d) { return d->id == id; });
-  if (it == drones_.end()) return "no drone '" + id + "' on the DDS link";
+  if (it == drones_.end()) return Error{ErrorKind::kNotFound, "no drone '" + id + "' on the DDS link"};
   const Drone& d = **it;
-  if (d.link.profile != sim::LinkProfile::kPx4) return "drone '" + id + "' is not a px4 drone";
+  if (d.link.profile != sim::LinkProfile::kPx4) return Error{ErrorKind::kRefused, "drone '" + id + "' is not a px4 drone"};
   px4::VehicleCommandMsg m{};
   const double now = wall_now_s();
   switch (action) {
@@ -147,8 +147,8 @@ std::string DdsLink::px4_action(const std::string& id, Px4Action action) {
       break;
   }
   if (const dds_return_t rc = write_tapped(d.px4_command, &m, d.command_tap, *tap_); rc != DDS_RETCODE_OK)
-    return "drone '" + id + "': cannot write its VehicleCommand: " + dds_strretcode(rc);
-  return "";
+    return io_error("drone '" + id + "': cannot write its VehicleCommand: " + dds_strretcode(rc));
+  return {};
 }
 
 void DdsLink::start() {

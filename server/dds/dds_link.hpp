@@ -14,7 +14,6 @@
 #include <mutex>
 #include <string>
 #include <thread>
-#include <variant>
 #include <vector>
 
 namespace flockxr::dds {
@@ -51,20 +50,22 @@ enum class Px4Action { kArm, kDisarm, kOffboard, kHold };
 /// lost; its next valid odometry rejoins it. on_sample() taps every sample it takes or writes.
 class DdsLink {
  public:
-  static std::variant<std::unique_ptr<DdsLink>, std::string> open(const DdsLinkConfig& config);
+  /// The link on its own participant, or why the participant could not be made (kIo).
+  static Result<std::unique_ptr<DdsLink>> open(const DdsLinkConfig& config);
   ~DdsLink();
   DdsLink(const DdsLink&) = delete;
   DdsLink& operator=(const DdsLink&) = delete;
 
   /// Adds the `link: dds` drone `drone` before start(): `spawn` gets the drone's command sink
-  /// and returns the actor that receives its samples. Returns an error ("" on success).
-  std::string add_drone(const sim::DroneSpawn& drone, const std::function<actors::remote_drone_actor(CommandSink)>& spawn);
+  /// and returns the actor that receives its samples; or why not (running already, kRefused; a
+  /// reader or writer DDS refused, kIo).
+  Result<void> add_drone(const sim::DroneSpawn& drone, const std::function<actors::remote_drone_actor(CommandSink)>& spawn);
 
   /// Where PX4's answers and state changes go (before start()).
   void on_px4_report(Px4ReportSink sink) { px4_reports_ = std::move(sink); }
-  /// Sends `action` to the px4 drone `id` (VehicleCommand); "" or why not (unknown drone, not
-  /// px4, write failed). Safe from any thread.
-  std::string px4_action(const std::string& id, Px4Action action);
+  /// Sends `action` to the px4 drone `id` (VehicleCommand), or says why not (unknown drone,
+  /// kNotFound; not px4, kRefused; write failed, kIo). Safe from any thread.
+  Result<void> px4_action(const std::string& id, Px4Action action);
 
   /// Shows `tap` every sample the link takes from DDS (odometry, clouds, PX4's status and
   /// acks) and every sample it writes (commands; px4: set-points, heartbeats, VehicleCommands)

@@ -53,7 +53,7 @@ std::string discovery_config(const Discovery& d) {
   return xml + "</Domain></CycloneDDS>";
 }
 
-std::variant<Entity, std::string> make_participant(int domain, const Discovery& discovery) {
+Result<Entity> make_participant(int domain, const Discovery& discovery) {
   if (const std::string extra = discovery_config(discovery); !extra.empty()) {
     // CYCLONEDDS_URI first, ours after it (later entries win). The domain lives until the
     // process ends (deleting the participant does not delete an explicitly created domain).
@@ -61,13 +61,13 @@ std::variant<Entity, std::string> make_participant(int domain, const Discovery& 
     const std::string config = (uri && *uri ? std::string(uri) + "," : std::string()) + extra;
     if (domain < 0) domain = 0;
     const dds_entity_t d = dds_create_domain(static_cast<dds_domainid_t>(domain), config.c_str());
-    if (d < 0) return std::string("cannot create DDS domain ") + std::to_string(domain) + ": " + dds_strretcode(d);
+    if (d < 0) return io_error("cannot create DDS domain " + std::to_string(domain) + ": " + dds_strretcode(d));
   }
   Qos q(dds_create_qos());
   static constexpr char kUserData[] = "enclave=/;";
   dds_qset_userdata(q.get(), kUserData, sizeof kUserData - 1);
   const dds_entity_t p = dds_create_participant(domain < 0 ? DDS_DOMAIN_DEFAULT : static_cast<dds_domainid_t>(domain), q.get(), nullptr);
-  if (p < 0) return std::string("cannot create a DDS participant: ") + dds_strretcode(p);
+  if (p < 0) return io_error(std::string("cannot create a DDS participant: ") + dds_strretcode(p));
   return Entity(p);
 }
 

@@ -3,12 +3,12 @@
 // Cyclone DDS entities as FlockXR uses them: a participant that a ROS 2 graph recognises,
 // ROS 2's QoS profiles and topic names.
 
+#include "common/core/result.hpp"
 #include <dds/dds.h>
 
 #include <string>
 #include <string_view>
 #include <utility>
-#include <variant>
 #include <vector>
 
 namespace flockxr::dds {
@@ -55,10 +55,10 @@ struct Discovery {
 };
 
 /// A participant in `domain` (negative: the domain of CYCLONEDDS_URI's configuration, else 0)
-/// with USER_DATA "enclave=/;" as rmw_cyclonedds sets it; or the reason it failed.
+/// with USER_DATA "enclave=/;" as rmw_cyclonedds sets it; or why it failed (kIo).
 /// `discovery` beyond the default creates the domain with CYCLONEDDS_URI's configuration plus
 /// multicast discovery and the peers (domain 0 when `domain` is negative).
-std::variant<Entity, std::string> make_participant(int domain, const Discovery& discovery = {});
+Result<Entity> make_participant(int domain, const Discovery& discovery = {});
 
 /// The Cyclone configuration fragment for `discovery` ("" when it adds nothing).
 std::string discovery_config(const Discovery& discovery);

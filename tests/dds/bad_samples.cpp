@@ -38,11 +38,11 @@ int main(int argc, char** argv) {
   const std::string id = argv[2];
   const auto big = static_cast<std::uint32_t>(std::atoi(argv[3]));
   auto p = dds::make_participant(domain);
-  if (auto* why = std::get_if<std::string>(&p)) {
-    std::fprintf(stderr, "%s\n", why->c_str());
+  if (!p) {
+    std::fprintf(stderr, "%s\n", p.error().reason.c_str());
     return 1;
   }
-  const dds_entity_t pp = std::get<dds::Entity>(p).get();
+  const dds_entity_t pp = p->get();
   const dds_entity_t odom = dds::make_writer(pp, dds::odometry_type(), dds::topic_name(id, "odom"), dds::Profile::kSensorData);
   const dds_entity_t cloud = dds::make_writer(pp, dds::cloud_type(), dds::topic_name(id, "cloud"), dds::Profile::kSensorData);
   if (odom < 0 || cloud < 0 || !wait_matched(odom) || !wait_matched(cloud)) {

@@ -28,11 +28,11 @@ int main(int argc, char** argv) {
   const double seconds = std::atof(argv[3]);
   const long min_moving = std::atol(argv[4]);
   auto p = dds::make_participant(domain);
-  if (auto* why = std::get_if<std::string>(&p)) {
-    std::fprintf(stderr, "%s\n", why->c_str());
+  if (!p) {
+    std::fprintf(stderr, "%s\n", p.error().reason.c_str());
     return 1;
   }
-  const dds_entity_t pp = std::get<dds::Entity>(p).get();
+  const dds_entity_t pp = p->get();
   const dds_entity_t reader = px4 ? dds::make_reader(pp, dds::px4::setpoint_type(), topic, dds::Profile::kSensorData)
                                   : dds::make_reader(pp, dds::command_type(), topic, dds::Profile::kDefault);
   if (reader < 0) {

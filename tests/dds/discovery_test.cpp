@@ -21,6 +21,5 @@ TEST_CASE("multicast discovery and peers become a Cyclone fragment that a partic
   // Loopback stays loopback: CYCLONEDDS_URI's interface comes first and is kept (lo cannot
   // multicast, so Cyclone turns multicast off again there).
   const auto p = dds::make_participant(63, dds::Discovery{true, {"127.0.0.1"}});
-  const auto* why = std::get_if<std::string>(&p);
-  CHECK_MESSAGE(why == nullptr, (why ? *why : std::string()));
+  CHECK_MESSAGE(p.ok(), (p.ok() ? std::string() : p.error().reason));
 }

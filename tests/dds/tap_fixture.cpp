@@ -69,20 +69,20 @@ Result<std::unique_ptr<TapFixture>> TapFixture::open(int domain) {
   config.domain = domain;
   config.verbose = false;
   auto opened = DdsLink::open(config);
-  if (auto* why = std::get_if<std::string>(&opened)) return Error{ErrorKind::kIo, *why};
-  f->link_ = std::move(std::get<std::unique_ptr<DdsLink>>(opened));
+  if (!opened) return opened.error();
+  f->link_ = std::move(opened).value();
   TapFixture* self = f.get();
   f->link_->on_sample([self](const LinkSample& s) {
     std::lock_guard<std::mutex> lock(self->mutex_);
     self->samples_.push_back(s);
   });
   for (const auto& s : {spawn("drone0", sim::LinkProfile::kRos2), spawn("drone1", sim::LinkProfile::kPx4)}) {
-    const std::string why = f->link_->add_drone(s, [self](CommandSink sink) {
+    const auto added = f->link_->add_drone(s, [self](CommandSink sink) {
       self->sinks_.push_back(std::move(sink));
       self->actors_.push_back(self->system_->spawn(drop_all));
       return self->actors_.back();
     });
-    if (!why.empty()) return Error{ErrorKind::kIo, why};
+    if (!added) return added.error();
   }
   if (auto made = f->make_drone_side(domain); !made) return made.error();
   f->link_->start();
@@ -96,8 +96,8 @@ TapFixture::~TapFixture() {
 
 Result<void> TapFixture::make_drone_side(int domain) {
   auto p = make_participant(domain);
-  if (auto* why = std::get_if<std::string>(&p)) return Error{ErrorKind::kIo, *why};
-  drones_ = std::move(std::get<Entity>(p));
+  if (!p) return p.error();
+  drones_ = std::move(p).value();
   const dds_entity_t pp = drones_.get();
   odom0_ = make_writer(pp, odometry_type(), "rt/drone0/odom", Profile::kSensorData);
   cloud0_ = make_writer(pp, cloud_type(), "rt/drone0/cloud", Profile::kSensorData);
@@ -196,7 +196,7 @@ Result<void> TapFixture::exchange(double timeout_s) {
   c.v = kCommandVelocity;
   c.yaw_rad = kCommandYaw;
   for (const auto& sink : sinks_) sink(c);
-  if (const std::string why = link_->px4_action("drone1", Px4Action::kArm); !why.empty()) return Error{ErrorKind::kIo, why};
+  if (const auto armed = link_->px4_action("drone1", Px4Action::kArm); !armed) return armed.error();
 
   const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   for (;;) {

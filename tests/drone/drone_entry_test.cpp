@@ -9,22 +9,22 @@ using namespace flockxr::sim;
 
 namespace {
 
-ScenarioResult one_drone(const std::string& entry) {
+flockxr::Result<Scenario> one_drone(const std::string& entry) {
   return parse_scenario("goal: [1, 2, 3]\ndrones:\n  - {position: [0, 0, 1], " + entry + "}\n");
 }
 
 void check_refused(const std::string& entry, const std::string& expected) {
   const auto r = one_drone(entry);
-  CHECK_FALSE(r.scenario);
-  CHECK_MESSAGE(r.error.find(expected) != std::string::npos, r.error);
+  CHECK_FALSE(r.ok());
+  CHECK_MESSAGE(r.error().reason.find(expected) != std::string::npos, r.error().reason);
 }
 
 }  // namespace
 
 TEST_CASE("drone ids follow ROS 2's name rules, refused with the key and the reason") {
-  CHECK_FALSE(ros_name_token_error("drone0"));
-  CHECK_FALSE(ros_name_token_error("_hidden_drone"));
-  CHECK(*ros_name_token_error("0drone") == "must not start with a digit");
+  CHECK(validate_ros_name_token("drone0").ok());
+  CHECK(validate_ros_name_token("_hidden_drone").ok());
+  CHECK(validate_ros_name_token("0drone").error().reason == "must not start with a digit");
   check_refused("id: 7up", "drones[0].id: '7up' is not a ROS 2 name: must not start with a digit");
   check_refused("id: a-b", "drones[0].id: 'a-b' is not a ROS 2 name: must contain only letters, digits and '_' (found '-')");
   check_refused("id: a__b", "drones[0].id: 'a__b' is not a ROS 2 name: must not contain \"__\"");
@@ -33,19 +33,19 @@ TEST_CASE("drone ids follow ROS 2's name rules, refused with the key and the rea
 }
 
 TEST_CASE("topic names follow rmw's rules for fully qualified names") {
-  CHECK_FALSE(ros_topic_name_error("/mavros/local_position/odom"));
-  CHECK(ros_topic_name_error("mavros/odom"));  // relative
-  CHECK(*ros_topic_name_error("/a//b") == "must not contain \"//\" or be \"/\"");
-  CHECK(*ros_topic_name_error("/a/") == "must not end with '/'");
-  CHECK(*ros_topic_name_error("/a/9b") == "part '9b' must not start with a digit");
-  CHECK(ros_topic_name_error("/a/b c"));
-  CHECK_FALSE(ros_namespace_error(""));
+  CHECK(validate_ros_topic_name("/mavros/local_position/odom").ok());
+  CHECK_FALSE(validate_ros_topic_name("mavros/odom").ok());  // relative
+  CHECK(validate_ros_topic_name("/a//b").error().reason == "must not contain \"//\" or be \"/\"");
+  CHECK(validate_ros_topic_name("/a/").error().reason == "must not end with '/'");
+  CHECK(validate_ros_topic_name("/a/9b").error().reason == "part '9b' must not start with a digit");
+  CHECK_FALSE(validate_ros_topic_name("/a/b c").ok());
+  CHECK(validate_ros_namespace("").ok());
 }
 
 TEST_CASE("a dds drone's profile sets its names: ros2 by default, mavros, px4, all namespaced by id") {
   auto r = one_drone("id: d0, link: dds");
-  REQUIRE_MESSAGE(r.scenario, r.error);
-  auto l = r.scenario->drones[0].dds;
+  REQUIRE_MESSAGE(r.ok(), r.error().reason);
+  auto l = r->drones[0].dds;
   CHECK(l.profile == LinkProfile::kRos2);
   CHECK(l.odom_topic == "/d0/odom");
   CHECK(l.cloud_topic == "/d0/cloud");
@@ -54,19 +54,19 @@ TEST_CASE("a dds drone's profile sets its names: ros2 by default, mavros, px4, a
   CHECK(l.body_frame == "d0/base_link");
 
   r = one_drone("id: d0, link: dds, profile: mavros");
-  REQUIRE_MESSAGE(r.scenario, r.error);
-  l = r.scenario->drones[0].dds;
+  REQUIRE_MESSAGE(r.ok(), r.error().reason);
+  l = r->drones[0].dds;
   CHECK(l.odom_topic == "/d0/mavros/local_position/odom");
   CHECK(l.cmd_topic == "/d0/mavros/setpoint_trajectory/local");
   CHECK(l.body_frame == "base_link");
 
   r = one_drone("id: d0, link: dds, profile: mavros, namespace: \"\"");  // one MAVROS drone, not namespaced
-  REQUIRE_MESSAGE(r.scenario, r.error);
-  CHECK(r.scenario->drones[0].dds.odom_topic == "/mavros/local_position/odom");
+  REQUIRE_MESSAGE(r.ok(), r.error().reason);
+  CHECK(r->drones[0].dds.odom_topic == "/mavros/local_position/odom");
 
   r = one_drone("id: d0, link: dds, profile: px4, namespace: /px4_1, px4_system_id: 2");
-  REQUIRE_MESSAGE(r.scenario, r.error);
-  l = r.scenario->drones[0].dds;
+  REQUIRE_MESSAGE(r.ok(), r.error().reason);
+  l = r->drones[0].dds;
   CHECK(l.odom_topic == "/px4_1/fmu/out/vehicle_odometry");
   CHECK(l.cmd_topic == "/px4_1/fmu/in/trajectory_setpoint");
   CHECK(l.px4_topic("in/offboard_control_mode") == "/px4_1/fmu/in/offboard_control_mode");
@@ -77,8 +77,8 @@ TEST_CASE("topics and frames are settable per drone, and a cloud frame carries i
   const auto r = one_drone(
       "id: d0, link: dds, profile: mavros, topics: {cloud: /d0/camera/depth/color/points}, "
       "frames: {clouds: [{frame_id: camera_depth_optical_frame, translation_m: [0.1, 0, 0.05], rpy_deg: [-90, 0, -90]}]}");
-  REQUIRE_MESSAGE(r.scenario, r.error);
-  const auto& l = r.scenario->drones[0].dds;
+  REQUIRE_MESSAGE(r.ok(), r.error().reason);
+  const auto& l = r->drones[0].dds;
   CHECK(l.cloud_topic == "/d0/camera/depth/color/points");
   CHECK(l.odom_topic == "/d0/mavros/local_position/odom");  // the others keep the profile's
   REQUIRE(l.cloud_frames.size() == 1);

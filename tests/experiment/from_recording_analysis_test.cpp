@@ -150,8 +150,8 @@ TEST_CASE("a recorded flight gives the table RunRecorder gives for the same team
 
   // The same samples fed to RunRecorder directly, as the client feeds it.
   const auto scenario = sim::parse_scenario(kScenarioYaml, "line");
-  REQUIRE(scenario.scenario);
-  client::RunRecorder expected(*scenario.scenario);
+  REQUIRE(scenario.ok());
+  client::RunRecorder expected(*scenario);
   for (int k = 0; k <= 35; ++k) {
     const auto s = team_at(1.0 + 0.1 * k, 0.1 * k);
     // float on the wire, as the client reads it

@@ -29,6 +29,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   }
   const auto result = flockxr::server::load_server_config(config_file.string());
-  if (result.config.has_value() == !result.error.empty()) std::abort();
+  if (!result.ok() && result.error().reason.empty()) std::abort();  // an error always says why
   return 0;
 }

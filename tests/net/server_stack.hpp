@@ -24,12 +24,12 @@ struct ServerStack {
   /// The operator's token is "op", spectators are open; `net.port` is ignored (a free port is picked).
   explicit ServerStack(server::NetConfig net = {}) {
     const auto loaded = sim::load_scenario(FLOCKXR_SOURCE_DIR "/deploy/scenarios/paper.yaml");
-    REQUIRE(loaded.scenario.has_value());
+    REQUIRE(loaded.ok());
     actors::SessionConfig session;
     session.name = "paper";
     session.tokens[session::Role::kOperator] = "op";
     session.open_roles = {session::Role::kSpectator};
-    actors = server::spawn_embedded_session(system, *loaded.scenario, session);
+    actors = server::spawn_embedded_session(system, *loaded, session);
     net.port = 0;
     const std::map<std::string, actors::session_actor> sessions{{"paper", actors.session}};
     web = std::make_unique<server::WsServer>(actors::session_names(sessions),

@@ -383,6 +383,6 @@ TEST_CASE("invalid requests and configurations are refused with reasons") {
 
   PlannerConfig bad = untimed();
   bad.input_levels = 4;
-  CHECK_FALSE(validate(bad).empty());
+  CHECK_FALSE(validate(bad).ok());
   CHECK_THROWS_AS(Planner{bad}, std::invalid_argument);
 }

@@ -17,7 +17,7 @@ using namespace flockxr;
 namespace {
 
 /// Loads `text` as a configuration, with PAPER standing for the shipped scenario's path.
-server::ServerConfigResult load(std::string text) {
+flockxr::Result<server::ServerConfig> load(std::string text) {
   const std::string paper = FLOCKXR_SOURCE_DIR "/deploy/scenarios/paper.yaml";
   for (auto at = text.find("PAPER"); at != std::string::npos; at = text.find("PAPER")) text.replace(at, 5, paper);
   // One file per process: ctest runs each test case as a process of its own, in parallel.
@@ -39,68 +39,68 @@ TEST_CASE("an operator token from the environment closes the admin role left emp
   setenv("FLOCKXR_LAB_OPERATOR_TOKEN", "from-env", 1);
   const auto r = load("sessions: [{name: lab, scenario: PAPER, tokens: {admin: \"\"}}]\n");
   unsetenv("FLOCKXR_LAB_OPERATOR_TOKEN");
-  REQUIRE_MESSAGE(r.config.has_value(), r.error);
-  const auto access = access_of(*r.config);
+  REQUIRE_MESSAGE(r.ok(), r.error().reason);
+  const auto access = access_of(*r);
   CHECK(session::join_refusal(access, session::Role::kAdmin, "").has_value());
   CHECK(session::join_refusal(access, session::Role::kSpectator, "").has_value());
   CHECK_FALSE(session::join_refusal(access, session::Role::kOperator, "from-env").has_value());
-  CHECK(server::describe_access(*r.config) == std::vector<std::string>{"session 'lab': every role asks its token"});
+  CHECK(server::describe_access(*r) == std::vector<std::string>{"session 'lab': every role asks its token"});
 }
 
 TEST_CASE("a session lists the roles it leaves open and an unknown role is refused with the key") {
   auto r = load("sessions: [{name: lab, scenario: PAPER, tokens: {operator: op, admin: root}, open: [spectator]}]\n");
-  REQUIRE_MESSAGE(r.config.has_value(), r.error);
-  CHECK(r.config->sessions[0].session.open_roles == std::set<session::Role>{session::Role::kSpectator});
-  CHECK_FALSE(session::join_refusal(access_of(*r.config), session::Role::kSpectator, "").has_value());
-  CHECK(server::describe_access(*r.config) ==
+  REQUIRE_MESSAGE(r.ok(), r.error().reason);
+  CHECK(r->sessions[0].session.open_roles == std::set<session::Role>{session::Role::kSpectator});
+  CHECK_FALSE(session::join_refusal(access_of(*r), session::Role::kSpectator, "").has_value());
+  CHECK(server::describe_access(*r) ==
         std::vector<std::string>{"session 'lab': open to anyone as spectator (listed open); the other roles ask their token"});
 
   r = load("sessions: [{name: lab, scenario: PAPER, open: [pilot]}]\n");
-  CHECK(r.error.find("sessions[0].open[0]: 'pilot' is not a role (spectator, operator, admin)") != std::string::npos);
+  CHECK(r.error().reason.find("sessions[0].open[0]: 'pilot' is not a role (spectator, operator, admin)") != std::string::npos);
   r = load("sessions: [{name: lab, scenario: PAPER, open: spectator}]\n");
-  CHECK(r.error.find("sessions[0].open: expected a list of roles") != std::string::npos);
+  CHECK(r.error().reason.find("sessions[0].open: expected a list of roles") != std::string::npos);
 }
 
 TEST_CASE("without any token every role of the session is open and the banner says so") {
   const auto r = load("sessions: [{name: a, scenario: PAPER}, {name: b, scenario: PAPER, tokens: {admin: root}}]\n");
-  REQUIRE_MESSAGE(r.config.has_value(), r.error);
-  CHECK(server::describe_access(*r.config) ==
+  REQUIRE_MESSAGE(r.ok(), r.error().reason);
+  CHECK(server::describe_access(*r) ==
         std::vector<std::string>{"session 'a': open to anyone as spectator, operator, admin (no token set)",
                                  "session 'b': every role asks its token"});
 }
 
 TEST_CASE("the takeover timeout comes from the lease section, 10 s by default") {
   auto r = load("sessions: [{name: a, scenario: PAPER}]\n");
-  REQUIRE_MESSAGE(r.config.has_value(), r.error);
-  CHECK(r.config->sessions[0].session.takeover_timeout_s == 10.0);
+  REQUIRE_MESSAGE(r.ok(), r.error().reason);
+  CHECK(r->sessions[0].session.takeover_timeout_s == 10.0);
   r = load("lease: {takeover_timeout_s: 4.5}\nsessions: [{name: a, scenario: PAPER}]\n");
-  REQUIRE_MESSAGE(r.config.has_value(), r.error);
-  CHECK(r.config->sessions[0].session.takeover_timeout_s == 4.5);
+  REQUIRE_MESSAGE(r.ok(), r.error().reason);
+  CHECK(r->sessions[0].session.takeover_timeout_s == 4.5);
   r = load("lease: {takeover_timeout_s: 0}\nsessions: [{name: a, scenario: PAPER}]\n");
-  CHECK(r.error.find("lease.takeover_timeout_s: must be > 0") != std::string::npos);
+  CHECK(r.error().reason.find("lease.takeover_timeout_s: must be > 0") != std::string::npos);
 }
 
 TEST_CASE("the default configuration closes the roles without a token once one is set") {
   const std::string paper = FLOCKXR_SOURCE_DIR "/deploy/scenarios/paper.yaml";
   auto r = server::default_server_config(paper);
-  REQUIRE(r.config.has_value());
-  CHECK(session::open_roles(access_of(*r.config)).size() == 3);
+  REQUIRE(r.ok());
+  CHECK(session::open_roles(access_of(*r)).size() == 3);
   setenv("FLOCKXR_PAPER_OPERATOR_TOKEN", "op", 1);
   r = server::default_server_config(paper);
   unsetenv("FLOCKXR_PAPER_OPERATOR_TOKEN");
-  REQUIRE(r.config.has_value());
-  CHECK(session::open_roles(access_of(*r.config)).empty());
-  CHECK(session::join_refusal(access_of(*r.config), session::Role::kAdmin, "").has_value());
+  REQUIRE(r.ok());
+  CHECK(session::open_roles(access_of(*r)).empty());
+  CHECK(session::join_refusal(access_of(*r), session::Role::kAdmin, "").has_value());
 }
 
 TEST_CASE("without a configuration the one session is named after its scenario, else after the file") {
   const std::string scenarios = FLOCKXR_SOURCE_DIR "/deploy/scenarios/";
   auto r = server::default_server_config(scenarios + "paper.yaml");
-  REQUIRE_MESSAGE(r.config.has_value(), r.error);
-  CHECK(r.config->sessions[0].session.name == "paper");
+  REQUIRE_MESSAGE(r.ok(), r.error().reason);
+  CHECK(r->sessions[0].session.name == "paper");
   r = server::default_server_config(scenarios + "room.yaml");
-  REQUIRE_MESSAGE(r.config.has_value(), r.error);
-  CHECK(r.config->sessions[0].session.name == "room");
+  REQUIRE_MESSAGE(r.ok(), r.error().reason);
+  CHECK(r->sessions[0].session.name == "room");
   const std::string path = "/tmp/flockxr_unnamed_" + std::to_string(::getpid()) + ".yaml";
   {
     std::ofstream out(path);
@@ -110,8 +110,8 @@ TEST_CASE("without a configuration the one session is named after its scenario, 
   r = server::default_server_config(path);
   unsetenv(("FLOCKXR_FLOCKXR_UNNAMED_" + std::to_string(::getpid()) + "_OPERATOR_TOKEN").c_str());
   std::remove(path.c_str());
-  REQUIRE_MESSAGE(r.config.has_value(), r.error);
-  CHECK(r.config->sessions[0].session.name == "flockxr_unnamed_" + std::to_string(::getpid()));
+  REQUIRE_MESSAGE(r.ok(), r.error().reason);
+  CHECK(r->sessions[0].session.name == "flockxr_unnamed_" + std::to_string(::getpid()));
   // The session's tokens come from the environment under its own name.
-  CHECK(r.config->sessions[0].session.tokens.count(session::Role::kOperator) == 1);
+  CHECK(r->sessions[0].session.tokens.count(session::Role::kOperator) == 1);
 }

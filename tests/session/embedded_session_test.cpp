@@ -56,10 +56,10 @@ CAF_TEST(an operator drags the embedded team toward the goal) {
   actors::ActorSystemConfig cfg;
   caf::actor_system system{cfg};
   const auto loaded = sim::load_scenario(FLOCKXR_SOURCE_DIR "/deploy/scenarios/paper.yaml");
-  CAF_REQUIRE(loaded.scenario.has_value());
+  CAF_REQUIRE(loaded.ok());
   actors::SessionConfig session_config;
   session_config.name = "paper";
-  const auto s = server::spawn_embedded_session(system, *loaded.scenario, session_config);
+  const auto s = server::spawn_embedded_session(system, *loaded, session_config);
 
   auto seen = std::make_shared<Observed>();
   const auto member = system.spawn(observer, seen);

@@ -20,8 +20,8 @@ using test::paper_world;
 
 TEST_CASE("the operator model takes lead, leash, speeds, time-out and hold from the scenario's script") {
   const auto loaded = load_scenario(FLOCKXR_SOURCE_DIR "/deploy/scenarios/paper.yaml");
-  REQUIRE(loaded.scenario);
-  const auto c = operator_config_from_script(loaded.scenario->operator_script);
+  REQUIRE(loaded.ok());
+  const auto c = operator_config_from_script(loaded->operator_script);
   CHECK(c.start_delay_s == 2.0);
   CHECK(c.leash_m == 2.0);
   CHECK(c.lead_m == 1.5);

@@ -77,8 +77,8 @@ TEST_CASE("docs/SCENARIOS.md documents every key of every section the scenario l
   for (const auto& [section, body] : sections) {
     CAPTURE(section);
     const auto r = parse_scenario(head + body);
-    REQUIRE(r.error.find("zz_unknown: is not a known key") != std::string::npos);
-    const auto keys = listed_keys(r.error);
+    REQUIRE(r.error().reason.find("zz_unknown: is not a known key") != std::string::npos);
+    const auto keys = listed_keys(r.error().reason);
     REQUIRE(!keys.empty());
     const std::string documented = section_of(page, section);
     REQUIRE_MESSAGE(!documented.empty(), "docs/SCENARIOS.md has no section for " << section);
@@ -90,8 +90,8 @@ TEST_CASE("docs/SCENARIOS.md documents every key of every section the scenario l
 
 TEST_CASE("room.yaml shows every kind of shape and, without a script, is flown by the operator model") {
   const auto r = flockxr::sim::load_scenario(FLOCKXR_SOURCE_DIR "/deploy/scenarios/room.yaml");
-  REQUIRE_MESSAGE(r.scenario.has_value(), r.error);
-  const auto& room = *r.scenario;
+  REQUIRE_MESSAGE(r.ok(), r.error().reason);
+  const auto& room = *r;
   CHECK(room.name == "room");
   CHECK(room.world.has_floor());
   CHECK(room.world.boxes().size() >= 2);
@@ -107,7 +107,7 @@ TEST_CASE("room.yaml shows every kind of shape and, without a script, is flown b
   CHECK(scene.goal == room.goal);
   // paper.yaml keeps its script, and its tuned parameters reach room.yaml through base:.
   const auto paper = flockxr::sim::load_scenario(FLOCKXR_SOURCE_DIR "/deploy/scenarios/paper.yaml");
-  REQUIRE(paper.scenario.has_value());
-  CHECK(dynamic_cast<const flockxr::sim::ScriptedOperator*>(flockxr::sim::scenario_operator(*paper.scenario).get()) != nullptr);
-  CHECK(room.planner.v_max_mps == paper.scenario->planner.v_max_mps);
+  REQUIRE(paper.ok());
+  CHECK(dynamic_cast<const flockxr::sim::ScriptedOperator*>(flockxr::sim::scenario_operator(*paper).get()) != nullptr);
+  CHECK(room.planner.v_max_mps == paper->planner.v_max_mps);
 }

@@ -110,8 +110,8 @@ TEST_CASE("the scripted operator waits on its leash and follows waypoints and th
 
 TEST_CASE("the paper's scenario file loads with its parameters") {
   const auto loaded = load_scenario(FLOCKXR_SOURCE_DIR "/deploy/scenarios/paper.yaml");
-  REQUIRE_MESSAGE(loaded.scenario.has_value(), loaded.error);
-  const Scenario& s = *loaded.scenario;
+  REQUIRE_MESSAGE(loaded.ok(), loaded.error().reason);
+  const Scenario& s = *loaded;
   CHECK(s.drones.size() == 3);
   CHECK(s.goal.isApprox(Vector3d(5.5, -0.1, 1.0)));
   CHECK(s.planner.horizon_m == 3.0);
@@ -133,97 +133,97 @@ TEST_CASE("the operator model's suggestion and the team's standoff are scenario 
   const std::string head = "goal: [1, 2, 3]\ndrones: [{position: [0, 0, 1]}]\n";
   auto r = parse_scenario(head + "operator: {suggestion: {within_m: 0.9, ahead_m: 3.0, clearance_m: 0.8}}\n"
                                  "team: {obstacle_standoff_m: 0.3, standoff_brake_mps2: 0.5}\n");
-  REQUIRE_MESSAGE(r.scenario.has_value(), r.error);
-  const auto person = operator_config_from_script(r.scenario->operator_script);
+  REQUIRE_MESSAGE(r.ok(), r.error().reason);
+  const auto person = operator_config_from_script(r->operator_script);
   CHECK(person.suggest_within_m == 0.9);
   CHECK(person.suggest_ahead_m == 3.0);
   CHECK(person.safe_clearance_m == 0.8);
-  CHECK(r.scenario->control.team.obstacle_standoff_m == 0.3);
-  CHECK(r.scenario->control.team.standoff_brake_mps2 == 0.5);
+  CHECK(r->control.team.obstacle_standoff_m == 0.3);
+  CHECK(r->control.team.standoff_brake_mps2 == 0.5);
   // Without them, the documented defaults
   r = parse_scenario(head);
-  REQUIRE(r.scenario);
-  CHECK(operator_config_from_script(r.scenario->operator_script).suggest_within_m == 1.25);
-  CHECK(r.scenario->control.team.obstacle_standoff_m == 0.2);
+  REQUIRE(r.ok());
+  CHECK(operator_config_from_script(r->operator_script).suggest_within_m == 1.25);
+  CHECK(r->control.team.obstacle_standoff_m == 0.2);
   r = parse_scenario(head + "operator: {suggestion: {within_m: 0}}\n");
-  CHECK(r.error.find("operator.suggestion.within_m: must be > 0") != std::string::npos);
+  CHECK(r.error().reason.find("operator.suggestion.within_m: must be > 0") != std::string::npos);
   r = parse_scenario(head + "operator: {suggestion: {ahead_m: far}}\n");
-  CHECK(r.error.find("operator.suggestion.ahead_m: expected a number") != std::string::npos);
+  CHECK(r.error().reason.find("operator.suggestion.ahead_m: expected a number") != std::string::npos);
   r = parse_scenario(head + "operator: {suggestion: {clearance: 1.0}}\n");
-  CHECK(r.error.find("operator.suggestion.clearance: is not a known key") != std::string::npos);
+  CHECK(r.error().reason.find("operator.suggestion.clearance: is not a known key") != std::string::npos);
   r = parse_scenario(head + "team: {standoff_brake_mps2: 5.0}\n");
-  CHECK(r.error.find("team: standoff_brake_mps2 must be > 0 and at most max_accel_mps2") != std::string::npos);
+  CHECK(r.error().reason.find("team: standoff_brake_mps2 must be > 0 and at most max_accel_mps2") != std::string::npos);
 }
 
 TEST_CASE("when the operator model leads is a scenario key, operator.lead, checked with reasons") {
   const std::string head = "goal: [1, 2, 3]\ndrones: [{position: [0, 0, 1]}]\n";
   auto r = parse_scenario(head + "operator: {lead: {stall_s: 4, stall_m: 0.3, away_s: 2, release_m: 1.5, ahead_m: 2}}\n");
-  REQUIRE_MESSAGE(r.scenario.has_value(), r.error);
-  const auto person = operator_config_from_script(r.scenario->operator_script);
+  REQUIRE_MESSAGE(r.ok(), r.error().reason);
+  const auto person = operator_config_from_script(r->operator_script);
   CHECK(person.lead.stall_s == 4.0);
   CHECK(person.lead.stall_m == 0.3);
   CHECK(person.lead.away_s == 2.0);
   CHECK(person.lead.release_m == 1.5);
   CHECK(person.lead.ahead_m == 2.0);
   r = parse_scenario(head);
-  REQUIRE(r.scenario);
-  CHECK(operator_config_from_script(r.scenario->operator_script).lead.stall_s == 6.0);
+  REQUIRE(r.ok());
+  CHECK(operator_config_from_script(r->operator_script).lead.stall_s == 6.0);
   r = parse_scenario(head + "operator: {lead: {away_s: 0}}\n");
-  CHECK(r.error.find("operator.lead.away_s: must be > 0") != std::string::npos);
+  CHECK(r.error().reason.find("operator.lead.away_s: must be > 0") != std::string::npos);
   r = parse_scenario(head + "operator: {lead: {stall: 3}}\n");
-  CHECK(r.error.find("operator.lead.stall: is not a known key") != std::string::npos);
+  CHECK(r.error().reason.find("operator.lead.stall: is not a known key") != std::string::npos);
 }
 
 TEST_CASE("the drone radius and the separation margin are scenario keys: the floor between drones, checked with reasons") {
   const std::string head = "goal: [1, 2, 3]\ndrones: [{position: [0, 0, 1]}]\n";
   auto r = parse_scenario(head + "team: {drone_radius_m: 0.25, separation_margin_m: 0.05}\n");
-  REQUIRE_MESSAGE(r.scenario.has_value(), r.error);
-  CHECK(r.scenario->control.team.drone_radius_m == 0.25);
-  CHECK(flockxr::team::separation_floor_m(r.scenario->control.team) == doctest::Approx(0.55));
+  REQUIRE_MESSAGE(r.ok(), r.error().reason);
+  CHECK(r->control.team.drone_radius_m == 0.25);
+  CHECK(flockxr::team::separation_floor_m(r->control.team) == doctest::Approx(0.55));
   r = parse_scenario(head);
-  REQUIRE(r.scenario);
-  CHECK(flockxr::team::separation_floor_m(r.scenario->control.team) == doctest::Approx(0.4));
+  REQUIRE(r.ok());
+  CHECK(flockxr::team::separation_floor_m(r->control.team) == doctest::Approx(0.4));
   r = parse_scenario(head + "team: {drone_radius_m: -0.1}\n");
-  CHECK(r.error.find("team: drone_radius_m, separation_margin_m and separation_tracking_m must be >= 0") !=
+  CHECK(r.error().reason.find("team: drone_radius_m, separation_margin_m and separation_tracking_m must be >= 0") !=
         std::string::npos);
   r = parse_scenario(head + "team: {drone_radius_m: 0.7, separation_margin_m: 0.2}\n");
-  CHECK(r.error.find("must be below desired_distance_m") != std::string::npos);
+  CHECK(r.error().reason.find("must be below desired_distance_m") != std::string::npos);
 }
 
 TEST_CASE("a drone's link is sim by default or dds, and a DDS drone's id must name topics") {
   auto r = parse_scenario("goal: [1, 2, 3]\ndrones: [{id: a, position: [0, 0, 1]}, {id: b, position: [1, 0, 1], link: dds}]\n");
-  REQUIRE_MESSAGE(r.scenario.has_value(), r.error);
-  CHECK(r.scenario->drones[0].link == DroneLink::kSim);
-  CHECK(r.scenario->drones[1].link == DroneLink::kDds);
+  REQUIRE_MESSAGE(r.ok(), r.error().reason);
+  CHECK(r->drones[0].link == DroneLink::kSim);
+  CHECK(r->drones[1].link == DroneLink::kDds);
   r = parse_scenario("goal: [1, 2, 3]\ndrones: [{position: [0, 0, 1], link: radio}]\n");
-  CHECK(r.error.find("drones[0].link: expected sim or dds") != std::string::npos);
+  CHECK(r.error().reason.find("drones[0].link: expected sim or dds") != std::string::npos);
   r = parse_scenario("goal: [1, 2, 3]\ndrones: [{id: a/b, position: [0, 0, 1], link: dds}]\n");
-  CHECK(r.error.find("drones[0].id: 'a/b' is not a ROS 2 name") != std::string::npos);
+  CHECK(r.error().reason.find("drones[0].id: 'a/b' is not a ROS 2 name") != std::string::npos);
 }
 
 TEST_CASE("scenario errors name the key and the reason") {
   auto r = parse_scenario("goal: [1, 2, 3]\ndrones: [{position: [0, 0, 1]}]\nplanner: {v_max_mps: fast}\n");
-  CHECK_FALSE(r.scenario);
-  CHECK(r.error.find("planner.v_max_mps: expected a number") != std::string::npos);
+  CHECK_FALSE(r.ok());
+  CHECK(r.error().reason.find("planner.v_max_mps: expected a number") != std::string::npos);
   r = parse_scenario("goal: [1, 2, 3]\ndrones: [{position: [0, 0, 1]}]\nplaner: {}\n");
-  CHECK(r.error.find("planer: is not a known key (did you mean planner?); expected one of: admittance, agent_repulsion, base,") !=
+  CHECK(r.error().reason.find("planer: is not a known key (did you mean planner?); expected one of: admittance, agent_repulsion, base,") !=
         std::string::npos);
   r = parse_scenario("drones: [{position: [0, 0, 1]}]\n");
-  CHECK(r.error.find("goal: is required") != std::string::npos);
+  CHECK(r.error().reason.find("goal: is required") != std::string::npos);
   r = parse_scenario("goal: [1, 2]\ndrones: [{position: [0, 0, 1]}]\n");
-  CHECK(r.error.find("list of 3 numbers") != std::string::npos);
+  CHECK(r.error().reason.find("list of 3 numbers") != std::string::npos);
   r = parse_scenario("goal: [1, 2, 3]\ndrones: [{id: a, position: [0, 0, 1]}, {id: a, position: [1, 0, 1]}]\n");
-  CHECK(r.error.find("used twice") != std::string::npos);
+  CHECK(r.error().reason.find("used twice") != std::string::npos);
   r = parse_scenario("goal: [1, 2, 3]\ndrones: [{position: [0, 0, 1]}]\nworld: {boxes: [{min: [-1, -1, 0], max: [1, 1, 2]}]}\n");
-  CHECK(r.error.find("inside an obstacle") != std::string::npos);
+  CHECK(r.error().reason.find("inside an obstacle") != std::string::npos);
   r = parse_scenario("goal: [1, 2, 3]\ndrones: [{position: [0, 0, 1]}]\nplanner: {input_levels: 4}\n");
-  CHECK(r.error.find("input_levels") != std::string::npos);
+  CHECK(r.error().reason.find("input_levels") != std::string::npos);
   // 65536 x 65536 pixels overflowed int (undefined; wraps to 0 and passed): UBSan in the scenario fuzz target.
   r = parse_scenario("goal: [1, 2, 3]\ndrones: [{position: [0, 0, 1]}]\nsensor: {width_px: 65536, height_px: 65536}\n");
-  CHECK(r.error.find("sensor.width_px: resolution must be positive and at most 1e6 pixels") != std::string::npos);
+  CHECK(r.error().reason.find("sensor.width_px: resolution must be positive and at most 1e6 pixels") != std::string::npos);
   r = parse_scenario("goal: [1, 2, 3\n");
-  CHECK_FALSE(r.error.empty());
-  CHECK(load_scenario("/nonexistent.yaml").error.find("cannot be opened") != std::string::npos);
+  CHECK_FALSE(r.error().reason.empty());
+  CHECK(load_scenario("/nonexistent.yaml").error().reason.find("cannot be opened") != std::string::npos);
 }
 
 namespace {
@@ -260,13 +260,13 @@ const char* const kBase =
 
 TEST_CASE("the deploy scenarios derive from paper.yaml and differ from it only by their drones' links") {
   const auto paper = load_scenario(FLOCKXR_SOURCE_DIR "/deploy/scenarios/paper.yaml");
-  REQUIRE_MESSAGE(paper.scenario.has_value(), paper.error);
+  REQUIRE_MESSAGE(paper.ok(), paper.error().reason);
   for (const auto& [file, dds] : {std::pair<std::string, std::size_t>{"fleet.yaml", 3}, {"mixed.yaml", 1}}) {
     CAPTURE(file);
     const auto derived = load_scenario(FLOCKXR_SOURCE_DIR "/deploy/scenarios/" + file);
-    REQUIRE_MESSAGE(derived.scenario.has_value(), derived.error);
-    const Scenario& p = *paper.scenario;
-    const Scenario& d = *derived.scenario;
+    REQUIRE_MESSAGE(derived.ok(), derived.error().reason);
+    const Scenario& p = *paper;
+    const Scenario& d = *derived;
     REQUIRE(d.drones.size() == p.drones.size());
     for (std::size_t i = 0; i < p.drones.size(); ++i) {
       CHECK(d.drones[i].id == p.drones[i].id);
@@ -295,8 +295,8 @@ TEST_CASE("a scenario with a base: mappings merge, lists replace, drones merge b
                               "  - {id: b, link: dds}\n"
                               "  - {id: c, position: [-1, 0, 1]}\n");
   const auto r = load_scenario(path);
-  REQUIRE_MESSAGE(r.scenario.has_value(), r.error);
-  const Scenario& s = *r.scenario;
+  REQUIRE_MESSAGE(r.ok(), r.error().reason);
+  const Scenario& s = *r;
   CHECK(s.name == "base");
   CHECK(s.planner.rho_usr == 0.0);     // overridden
   CHECK(s.planner.v_max_mps == 0.6);   // kept from the base
@@ -313,10 +313,10 @@ TEST_CASE("a scenario with a base: mappings merge, lists replace, drones merge b
 
   // A base of a base: the chain merges from the deepest.
   const auto chained = load_scenario(dir.write("chained.yaml", "base: derived.yaml\nplanner: {v_max_mps: 0.4}\n"));
-  REQUIRE_MESSAGE(chained.scenario.has_value(), chained.error);
-  CHECK(chained.scenario->planner.v_max_mps == 0.4);
-  CHECK(chained.scenario->planner.rho_usr == 0.0);
-  CHECK(chained.scenario->drones.size() == 3);
+  REQUIRE_MESSAGE(chained.ok(), chained.error().reason);
+  CHECK(chained->planner.v_max_mps == 0.4);
+  CHECK(chained->planner.rho_usr == 0.0);
+  CHECK(chained->drones.size() == 3);
 }
 
 TEST_CASE("errors in a scenario with a base name the file that holds the key, the key's path and its line") {
@@ -326,40 +326,40 @@ TEST_CASE("errors in a scenario with a base name the file that holds the key, th
   const auto base_path = dir.write("base.yaml", base);
   const auto path = dir.write("derived.yaml", "base: base.yaml\nplanner: {rho_usr: 0.0}\n");
   auto r = load_scenario(path);
-  CHECK(r.error == base_path + ": planner.robot_radius_m: expected a number (line 13)");
+  CHECK(r.error().reason == base_path + ": planner.robot_radius_m: expected a number (line 13)");
 
   dir.write("base.yaml", kBase);
   r = load_scenario(dir.write("derived.yaml", "base: base.yaml\nplanner:\n  rho_usr: 0.0\n  tau: 1\n"));
-  CHECK(r.error.rfind(path + ": planner.tau: is not a known key (did you mean tau_s?); expected one of: a_max_mps2, control, ", 0) == 0);
-  CHECK(r.error.find(", v_max_mps, z_max_m, z_min_m (line 4)") != std::string::npos);
+  CHECK(r.error().reason.rfind(path + ": planner.tau: is not a known key (did you mean tau_s?); expected one of: a_max_mps2, control, ", 0) == 0);
+  CHECK(r.error().reason.find(", v_max_mps, z_max_m, z_min_m (line 4)") != std::string::npos);
 
   r = load_scenario(dir.write("derived.yaml", "# a comment\nbase: nope.yaml\n"));
-  CHECK(r.error.find(path + ": base: '") == 0);
-  CHECK(r.error.find("nope.yaml' cannot be opened (line 2)") != std::string::npos);
+  CHECK(r.error().reason.find(path + ": base: '") == 0);
+  CHECK(r.error().reason.find("nope.yaml' cannot be opened (line 2)") != std::string::npos);
 
   r = load_scenario(dir.write("derived.yaml", "base: base.yaml\ndrones: [{position: [0, 0, 1]}]\n"));
-  CHECK(r.error == path + ": drones[0].id: is required (line 2)");
+  CHECK(r.error().reason == path + ": drones[0].id: is required (line 2)");
 
   dir.write("loop_a.yaml", "base: loop_b.yaml\n");
   dir.write("loop_b.yaml", "base: loop_a.yaml\n");
   r = load_scenario((dir.path / "loop_a.yaml").string());
-  CHECK(r.error.find("a cycle") != std::string::npos);
+  CHECK(r.error().reason.find("a cycle") != std::string::npos);
 
   dir.write("broken.yaml", "goal: [1, 2\n");
   r = load_scenario(dir.write("derived.yaml", "base: broken.yaml\n"));
-  CHECK(r.error.find((dir.path / "broken.yaml").string() + ": ") == 0);
+  CHECK(r.error().reason.find((dir.path / "broken.yaml").string() + ": ") == 0);
 
   // A base name the file system refuses (longer than NAME_MAX): an error, not an exception
   // (the scenario fuzzer's crash of 2026-12-18).
   r = load_scenario(dir.write("derived.yaml", "base: /tmp/" + std::string(300, 'x') + "/paper.yaml\n"));
-  CHECK(r.error.find("cannot be opened") != std::string::npos);
+  CHECK(r.error().reason.find("cannot be opened") != std::string::npos);
 }
 
 TEST_CASE("a scenario's repulsion block sets eq. 3's profile of both F_rep and the planner's J_c") {
   const auto r = parse_scenario("goal: [1, 2, 3]\ndrones: [{position: [0, 0, 1]}]\n"
                                 "repulsion: {max_force_n: 12.0, decay_per_m: 0.9, horizon_m: 2.0}\n");
-  REQUIRE_MESSAGE(r.scenario.has_value(), r.error);
-  const Scenario& s = *r.scenario;
+  REQUIRE_MESSAGE(r.ok(), r.error().reason);
+  const Scenario& s = *r;
   CHECK(s.planner.proximity.max_force_n == 12.0);
   CHECK(s.planner.proximity.decay_per_m == 0.9);
   CHECK(s.planner.proximity.horizon_m == 2.0);
@@ -373,5 +373,5 @@ TEST_CASE("a scenario's repulsion block sets eq. 3's profile of both F_rep and t
   CHECK(flockxr::planner::proximity_density(2.0, s.planner) == 0.0);
   // The profile's limits are checked where it is written.
   const auto bad = parse_scenario("goal: [1, 2, 3]\ndrones: [{position: [0, 0, 1]}]\nrepulsion: {horizon_m: 0}\n");
-  CHECK(bad.error.find("repulsion: horizon_m must be finite and > 0") != std::string::npos);
+  CHECK(bad.error().reason.find("repulsion: horizon_m must be finite and > 0") != std::string::npos);
 }

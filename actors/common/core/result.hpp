@@ -4,6 +4,7 @@
 // for a reason a person must read returns Result<T>, a value or an Error (a code and a reason).
 
 #include <cassert>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <variant>
@@ -71,5 +72,14 @@ class [[nodiscard]] Result<void> {
 /// Shorthands for the common kinds.
 inline Error invalid_input(std::string reason) { return {ErrorKind::kInvalidInput, std::move(reason)}; }
 inline Error io_error(std::string reason) { return {ErrorKind::kIo, std::move(reason)}; }
+
+/// `value` when `validate(value)` (found by argument-dependent lookup, `Result<void>`) succeeds;
+/// otherwise throws std::invalid_argument with the reason: for constructors whose invariant is
+/// a valid configuration (`config_(valid_or_throw(config))`).
+template <class T>
+const T& valid_or_throw(const T& value) {
+  if (const Result<void> valid = validate(value); !valid) throw std::invalid_argument(valid.error().reason);
+  return value;
+}
 
 }  // namespace flockxr

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "common/core/result.hpp"
+
 #include <cstddef>
 
 namespace flockxr::map {
@@ -27,7 +29,7 @@ struct MapConfig {
   std::size_t max_points_per_cloud = 1u << 20;
 };
 
-/// Returns an empty string when `config` is usable, otherwise the reason it is not.
-const char* validate(const MapConfig& config);
+/// Success when `config` is usable, otherwise the reason it is not (kInvalidInput).
+Result<void> validate(const MapConfig& config);
 
 }  // namespace flockxr::map

@@ -9,28 +9,21 @@
 
 namespace flockxr::map {
 
-const char* validate(const MapConfig& c) {
-  if (!(c.resolution_m > 0.0) || !std::isfinite(c.resolution_m)) return "resolution_m must be > 0";
-  if (!(c.max_range_m > 0.0) || !std::isfinite(c.max_range_m)) return "max_range_m must be > 0";
-  if (c.max_range_m / c.resolution_m > 1000.0) return "max_range_m / resolution_m must be <= 1000";
-  if (!(c.prob_hit > 0.5 && c.prob_hit < 1.0)) return "prob_hit must be in (0.5, 1)";
-  if (!(c.prob_miss > 0.0 && c.prob_miss < 0.5)) return "prob_miss must be in (0, 0.5)";
+Result<void> validate(const MapConfig& c) {
+  if (!(c.resolution_m > 0.0) || !std::isfinite(c.resolution_m)) return invalid_input("resolution_m must be > 0");
+  if (!(c.max_range_m > 0.0) || !std::isfinite(c.max_range_m)) return invalid_input("max_range_m must be > 0");
+  if (c.max_range_m / c.resolution_m > 1000.0) return invalid_input("max_range_m / resolution_m must be <= 1000");
+  if (!(c.prob_hit > 0.5 && c.prob_hit < 1.0)) return invalid_input("prob_hit must be in (0.5, 1)");
+  if (!(c.prob_miss > 0.0 && c.prob_miss < 0.5)) return invalid_input("prob_miss must be in (0, 0.5)");
   if (!(c.clamp_min > 0.0 && c.clamp_min < 0.5 && c.clamp_max > 0.5 && c.clamp_max < 1.0))
-    return "clamping must satisfy 0 < clamp_min < 0.5 < clamp_max < 1";
-  if (!(c.occupancy_threshold > 0.0 && c.occupancy_threshold < 1.0)) return "occupancy_threshold must be in (0, 1)";
-  if (c.journal_capacity == 0) return "journal_capacity must be > 0";
-  return "";
+    return invalid_input("clamping must satisfy 0 < clamp_min < 0.5 < clamp_max < 1");
+  if (!(c.occupancy_threshold > 0.0 && c.occupancy_threshold < 1.0)) return invalid_input("occupancy_threshold must be in (0, 1)");
+  if (c.journal_capacity == 0) return invalid_input("journal_capacity must be > 0");
+  return {};
 }
-
-namespace {
-const MapConfig& checked(const MapConfig& config) {
-  if (const char* why = validate(config); why[0] != '\0') throw std::invalid_argument(why);
-  return config;
-}
-}  // namespace
 
 OccupancyMap::OccupancyMap(const MapConfig& config)
-    : config_(checked(config)),
+    : config_(valid_or_throw(config)),
       grid_{config.resolution_m},
       tree_(std::make_unique<octomap::OcTree>(config.resolution_m)),
       integrator_(config.resolution_m, config.max_range_m),

@@ -17,23 +17,23 @@
 
 namespace flockxr::planner {
 
-std::string validate(const PlannerConfig& c) {
+Result<void> validate(const PlannerConfig& c) {
   auto positive = [](double x) { return std::isfinite(x) && x > 0.0; };
   auto non_negative = [](double x) { return std::isfinite(x) && x >= 0.0; };
-  if (!positive(c.horizon_m)) return "horizon_m must be > 0";
-  if (!positive(c.primitive_duration_s)) return "primitive_duration_s must be > 0";
-  if (c.input_levels < 3 || c.input_levels % 2 == 0 || c.input_levels > 9) return "input_levels must be odd, 3..9";
+  if (!positive(c.horizon_m)) return invalid_input("horizon_m must be > 0");
+  if (!positive(c.primitive_duration_s)) return invalid_input("primitive_duration_s must be > 0");
+  if (c.input_levels < 3 || c.input_levels % 2 == 0 || c.input_levels > 9) return invalid_input("input_levels must be odd, 3..9");
   if (!positive(c.v_max_mps) || !positive(c.a_max_mps2) || !positive(c.j_max_mps3))
-    return "v_max_mps, a_max_mps2 and j_max_mps3 must be > 0";
+    return invalid_input("v_max_mps, a_max_mps2 and j_max_mps3 must be > 0");
   if (!non_negative(c.rho) || !non_negative(c.rho_c) || !non_negative(c.rho_usr))
-    return "rho, rho_c and rho_usr must be >= 0";
-  if (!positive(c.tau_s)) return "tau_s must be > 0";
-  if (!positive(c.goal_tolerance_m)) return "goal_tolerance_m must be > 0";
-  if (!non_negative(c.robot_radius_m)) return "robot_radius_m must be >= 0";
-  if (const char* why = validate(c.proximity); why[0] != '\0') return std::string("proximity: ") + why;
+    return invalid_input("rho, rho_c and rho_usr must be >= 0");
+  if (!positive(c.tau_s)) return invalid_input("tau_s must be > 0");
+  if (!positive(c.goal_tolerance_m)) return invalid_input("goal_tolerance_m must be > 0");
+  if (!non_negative(c.robot_radius_m)) return invalid_input("robot_radius_m must be >= 0");
+  if (const auto proximity = validate(c.proximity); !proximity) return proximity.error().with_context("proximity: ");
   if (!std::isfinite(c.z_min_m) || !std::isfinite(c.z_max_m) || !(c.z_min_m < c.z_max_m))
-    return "z_min_m must be below z_max_m";
-  if (c.max_expansions == 0 || !positive(c.max_time_ms)) return "max_expansions and max_time_ms must be > 0";
+    return invalid_input("z_min_m must be below z_max_m");
+  if (c.max_expansions == 0 || !positive(c.max_time_ms)) return invalid_input("max_expansions and max_time_ms must be > 0");
   return {};
 }
 
@@ -48,11 +48,6 @@ const char* to_string(PlanStatus s) {
 }
 
 namespace {
-
-const PlannerConfig& checked(const PlannerConfig& c) {
-  if (const std::string why = validate(c); !why.empty()) throw std::invalid_argument(why);
-  return c;
-}
 
 using Clock = std::chrono::steady_clock;
 double ms_since(Clock::time_point t0) {
@@ -383,7 +378,7 @@ bool finite(const State& s) { return s.p.allFinite() && s.v.allFinite() && s.a.a
 
 }  // namespace
 
-Planner::Planner(const PlannerConfig& config) : config_(checked(config)), proximity_(config_) {}
+Planner::Planner(const PlannerConfig& config) : config_(valid_or_throw(config)), proximity_(config_) {}
 
 std::pair<Eigen::Vector3d, Eigen::Vector3d> Planner::search_window(const Eigen::Vector3d& start_p) const {
   // Beyond the reach, only the robot radius and a voxel matter for collisions; J_c sees

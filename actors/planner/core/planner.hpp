@@ -86,7 +86,7 @@ struct PlanResult {
 /// StateKey in planner.cpp).
 class Planner {
  public:
-  /// Throws std::invalid_argument when validate(config) is not empty.
+  /// Throws std::invalid_argument with the reason when validate(config) fails.
   explicit Planner(const PlannerConfig& config = {});
 
   /// Plans over `map`, building the distance field of the search window first.

@@ -61,7 +61,7 @@ struct PlannerConfig {
   bool wall_clock_budget = true;
 };
 
-/// Empty when `config` is usable, otherwise the reason it is not.
-std::string validate(const PlannerConfig& config);
+/// Success when `config` is usable, otherwise the reason it is not (kInvalidInput).
+Result<void> validate(const PlannerConfig& config);
 
 }  // namespace flockxr::planner

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "common/core/result.hpp"
+
 #include <cmath>
 
 namespace flockxr::planner {
@@ -22,13 +24,13 @@ struct RepulsionProfile {
   }
 };
 
-/// Empty when `profile` is usable, otherwise the reason.
-inline const char* validate(const RepulsionProfile& profile) {
+/// Success when `profile` is usable, otherwise the reason it is not (kInvalidInput).
+inline Result<void> validate(const RepulsionProfile& profile) {
   if (!(profile.max_force_n >= 0.0) || !(profile.decay_per_m >= 0.0) || !std::isfinite(profile.max_force_n) ||
       !std::isfinite(profile.decay_per_m))
-    return "max_force_n and decay_per_m must be finite and >= 0";
-  if (!(profile.horizon_m > 0.0) || !std::isfinite(profile.horizon_m)) return "horizon_m must be finite and > 0";
-  return "";
+    return invalid_input("max_force_n and decay_per_m must be finite and >= 0");
+  if (!(profile.horizon_m > 0.0) || !std::isfinite(profile.horizon_m)) return invalid_input("horizon_m must be finite and > 0");
+  return {};
 }
 
 }  // namespace flockxr::planner

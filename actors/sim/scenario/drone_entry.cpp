@@ -37,7 +37,8 @@ void default_names(DdsDroneLink& l, const std::string& id) {
 
 void read_topic(Section& s, const std::string& key, std::string& topic) {
   s.read(key, topic);
-  if (auto why = ros_topic_name_error(topic)) s.fail(key, "'" + topic + "' is not a ROS 2 topic name: " + *why);
+  if (const auto valid = validate_ros_topic_name(topic); !valid)
+    s.fail(key, "'" + topic + "' is not a ROS 2 topic name: " + valid.error().reason);
 }
 
 void read_frame(Section& s, const std::string& key, std::string& frame) {
@@ -71,7 +72,8 @@ DdsDroneLink read_dds_link(Section& d, const std::string& id) {
   else d.fail("profile", kKnownProfiles);
   l.ns = "/" + id;
   d.read("namespace", l.ns);
-  if (auto why = ros_namespace_error(l.ns)) d.fail("namespace", "'" + l.ns + "' is not a ROS 2 namespace: " + *why);
+  if (const auto valid = validate_ros_namespace(l.ns); !valid)
+    d.fail("namespace", "'" + l.ns + "' is not a ROS 2 namespace: " + valid.error().reason);
   default_names(l, id);
   {
     Section t(d.get("topics"), d.child("topics"));
@@ -120,7 +122,8 @@ void read_drones(const YAML::Node& list, Section& parent, std::vector<DroneSpawn
     spawn.id = "drone" + std::to_string(i);
     d.read("id", spawn.id);
     // Every id is a ROS 2 name part: it names the drone's namespace and frames on the link.
-    if (auto why = ros_name_token_error(spawn.id)) d.fail("id", "'" + spawn.id + "' is not a ROS 2 name: " + *why);
+    if (const auto valid = validate_ros_name_token(spawn.id); !valid)
+      d.fail("id", "'" + spawn.id + "' is not a ROS 2 name: " + valid.error().reason);
     d.require("position");
     d.read("position", spawn.position);
     double yaw_deg = 0.0;

@@ -74,7 +74,7 @@ void read_map(Section s, map::MapConfig& c) {
   s.read("prob_hit", c.prob_hit);
   s.read("prob_miss", c.prob_miss);
   s.finish();
-  if (const char* why = map::validate(c); why[0] != '\0') s.fail("", why);
+  if (const auto valid = map::validate(c); !valid) s.fail("", valid.error().reason);
 }
 
 void read_planner(Section s, planner::PlannerConfig& c) {
@@ -101,7 +101,7 @@ void read_planner(Section s, planner::PlannerConfig& c) {
   s.read("max_expansions", c.max_expansions);
   s.read("max_time_ms", c.max_time_ms);
   s.finish();
-  if (const std::string why = planner::validate(c); !why.empty()) s.fail("", why);
+  if (const auto valid = planner::validate(c); !valid) s.fail("", valid.error().reason);
 }
 
 void read_repulsion(Section s, admittance::RepulsionConfig& r) {
@@ -118,7 +118,7 @@ void read_repulsion(Section s, admittance::RepulsionConfig& r) {
   else if (mode == "sum_capped") r.aggregation = admittance::RepulsionAggregation::kSumCapped;
   else s.fail("aggregation", "expected nearest_per_direction, nearest or sum_capped");
   s.finish();
-  if (const char* why = planner::validate(static_cast<const planner::RepulsionProfile&>(r)); why[0] != '\0') s.fail("", why);
+  if (const auto valid = planner::validate(static_cast<const planner::RepulsionProfile&>(r)); !valid) s.fail("", valid.error().reason);
 }
 
 void read_control(Section& root, team::ControlLoopConfig& c) {
@@ -168,7 +168,7 @@ void read_control(Section& root, team::ControlLoopConfig& c) {
     s.read("separation_margin_m", t.separation_margin_m);
     s.read("separation_tracking_m", t.separation_tracking_m);
     s.finish();
-    if (const char* why = team::validate(t); why[0] != '\0') s.fail("", why);
+    if (const auto valid = team::validate(t); !valid) s.fail("", valid.error().reason);
   }
 }
 
@@ -295,31 +295,27 @@ team::RoundConfig round_config(const Scenario& sc) {
   return c;
 }
 
-ScenarioResult parse_scenario(const std::string& text, const std::string& origin) {
-  ScenarioResult result;
+Result<Scenario> parse_scenario(const std::string& text, const std::string& origin) {
   LayeredDocument doc;
   try {
     doc = load_layers(text, origin);
   } catch (const ConfigError& e) {
-    result.error = e.what();  // names the file whose `base:` failed
-    return result;
+    return invalid_input(e.what());  // names the file whose `base:` failed
   } catch (const YAML::Exception& e) {
-    result.error = origin + ": " + e.what();
-    return result;
+    return invalid_input(origin + ": " + e.what());
   }
   try {
-    result.scenario = parse_root(doc.root);
+    return parse_root(doc.root);
   } catch (const ConfigError& e) {
-    result.error = doc.origin_of(e.node) + ": " + e.what();
+    return invalid_input(doc.origin_of(e.node) + ": " + e.what());
   } catch (const YAML::Exception& e) {
-    result.error = origin + ": " + e.what();
+    return invalid_input(origin + ": " + e.what());
   }
-  return result;
 }
 
-ScenarioResult load_scenario(const std::string& path) {
+Result<Scenario> load_scenario(const std::string& path) {
   std::ifstream in(path);
-  if (!in) return {std::nullopt, path + ": cannot be opened"};
+  if (!in) return io_error(path + ": cannot be opened");
   std::stringstream text;
   text << in.rdbuf();
   return parse_scenario(text.str(), path);

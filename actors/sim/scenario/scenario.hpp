@@ -1,5 +1,6 @@
 #pragma once
 
+#include "common/core/result.hpp"
 #include "map/core/map_config.hpp"
 #include "planner/core/planner_config.hpp"
 #include "sim/core/depth_sensor.hpp"
@@ -11,7 +12,6 @@
 
 #include <Eigen/Core>
 
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -52,17 +52,11 @@ struct Scenario {
 /// and the planner's altitude band. The server's team actor and the experiment both use it.
 team::RoundConfig round_config(const Scenario& scenario);
 
-/// A scenario or the reason it could not be read (file, line and key).
-struct ScenarioResult {
-  std::optional<Scenario> scenario;
-  std::string error;
-};
-
-/// Reads a scenario from a YAML file, with its `base:` chain (see scenario_base.hpp). Unknown
-/// keys, wrong types and out-of-range values are errors that name the file, the key's path
-/// and its line.
-ScenarioResult load_scenario(const std::string& path);
+/// Reads a scenario from a YAML file, with its `base:` chain (see scenario_base.hpp), or the
+/// Error that prevented it: unknown keys, wrong types and out-of-range values name the file,
+/// the key's path and its line (kInvalidInput); a file that cannot be opened is kIo.
+Result<Scenario> load_scenario(const std::string& path);
 /// The same from YAML text (`origin` names it in errors; its directory resolves `base:`).
-ScenarioResult parse_scenario(const std::string& yaml_text, const std::string& origin = "<text>");
+Result<Scenario> parse_scenario(const std::string& yaml_text, const std::string& origin = "<text>");
 
 }  // namespace flockxr::sim

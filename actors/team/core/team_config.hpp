@@ -1,5 +1,7 @@
 #pragma once
 
+#include "common/core/result.hpp"
+
 namespace flockxr::team {
 
 /// Parameters of the team law (paper eq. 5-6, Section IV-B defaults).
@@ -45,7 +47,7 @@ struct TeamConfig {
 /// The closest two drones may come, centre to centre [m]: 2 drone_radius_m + separation_margin_m.
 inline double separation_floor_m(const TeamConfig& c) { return 2.0 * c.drone_radius_m + c.separation_margin_m; }
 
-/// Empty when usable, otherwise the reason.
-const char* validate(const TeamConfig& config);
+/// Success when `config` is usable, otherwise the reason it is not (kInvalidInput).
+Result<void> validate(const TeamConfig& config);
 
 }  // namespace flockxr::team

@@ -8,42 +8,37 @@
 
 namespace flockxr::team {
 
-const char* validate(const TeamConfig& c) {
+Result<void> validate(const TeamConfig& c) {
   auto positive = [](double x) { return std::isfinite(x) && x > 0.0; };
   auto non_negative = [](double x) { return std::isfinite(x) && x >= 0.0; };
-  if (!positive(c.desired_distance_m) || !positive(c.interaction_radius_m)) return "distances must be > 0";
-  if (c.desired_distance_m >= c.interaction_radius_m) return "desired_distance_m must be below interaction_radius_m";
+  if (!positive(c.desired_distance_m) || !positive(c.interaction_radius_m)) return invalid_input("distances must be > 0");
+  if (c.desired_distance_m >= c.interaction_radius_m) return invalid_input("desired_distance_m must be below interaction_radius_m");
   if (!non_negative(c.cohesion_gain) || !non_negative(c.consensus_gain) || !non_negative(c.tracking_kp) ||
       !non_negative(c.tracking_kv))
-    return "gains must be >= 0";
-  if (!positive(c.sigma_epsilon)) return "sigma_epsilon must be > 0";
-  if (!(c.bump_h > 0.0 && c.bump_h < 1.0)) return "bump_h must be in (0, 1)";
+    return invalid_input("gains must be >= 0");
+  if (!positive(c.sigma_epsilon)) return invalid_input("sigma_epsilon must be > 0");
+  if (!(c.bump_h > 0.0 && c.bump_h < 1.0)) return invalid_input("bump_h must be in (0, 1)");
   if (!positive(c.max_accel_mps2) || !positive(c.max_speed_mps) || !positive(c.agent_mass_kg) ||
       !positive(c.max_command_drift_m))
-    return "limits and mass must be > 0";
-  if (!std::isfinite(c.obstacle_standoff_m)) return "obstacle_standoff_m must be finite";
+    return invalid_input("limits and mass must be > 0");
+  if (!std::isfinite(c.obstacle_standoff_m)) return invalid_input("obstacle_standoff_m must be finite");
   if (!positive(c.standoff_brake_mps2) || c.standoff_brake_mps2 > c.max_accel_mps2)
-    return "standoff_brake_mps2 must be > 0 and at most max_accel_mps2";
+    return invalid_input("standoff_brake_mps2 must be > 0 and at most max_accel_mps2");
   if (!non_negative(c.drone_radius_m) || !non_negative(c.separation_margin_m) || !non_negative(c.separation_tracking_m))
-    return "drone_radius_m, separation_margin_m and separation_tracking_m must be >= 0";
+    return invalid_input("drone_radius_m, separation_margin_m and separation_tracking_m must be >= 0");
   if (separation_floor_m(c) + c.separation_tracking_m >= c.desired_distance_m)
-    return "2 drone_radius_m + separation_margin_m + separation_tracking_m must be below desired_distance_m";
-  return "";
+    return invalid_input("2 drone_radius_m + separation_margin_m + separation_tracking_m must be below desired_distance_m");
+  return {};
 }
 
 namespace {
-const TeamConfig& checked(const TeamConfig& c) {
-  if (const char* why = validate(c); why[0] != '\0') throw std::invalid_argument(why);
-  return c;
-}
-
 Eigen::Vector3d clamp_norm(const Eigen::Vector3d& x, double limit) {
   const double n = x.norm();
   return n > limit ? Eigen::Vector3d(x * (limit / n)) : x;
 }
 }  // namespace
 
-TeamController::TeamController(const TeamConfig& config) : config_(checked(config)) {}
+TeamController::TeamController(const TeamConfig& config) : config_(valid_or_throw(config)) {}
 
 void TeamController::hold_separation(std::size_t i, std::span<const AgentState> agents, double floor,
                                      const std::optional<NearestObstacle>& nearest, double dt) {

@@ -47,7 +47,7 @@ struct AgentCommand {
 /// exactly v dt.
 class TeamController {
  public:
-  /// Throws std::invalid_argument when validate(config) is not empty.
+  /// Throws std::invalid_argument with the reason when validate(config) fails.
   explicit TeamController(const TeamConfig& config = {});
 
   /// One step of `dt_s` [s] for `agents`, toward migration point `p_c` [m] moving at `v_c`

@@ -64,35 +64,9 @@ std::uint64_t unix_now_ns() {
       std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count());
 }
 
-/// The process's threads (ids under /proc/self/task).
-
-/// utime + stime of thread `tid` of this process [s] (/proc, clock ticks); NAN when unknown.
+/// utime + stime of thread `tid` of this process [s]; NAN when unknown.
 double task_cpu_s(long tid) {
-  std::ifstream in("/proc/self/task/" + std::to_string(tid) + "/stat");
-  std::string line;
-  if (tid <= 0 || !std::getline(in, line)) return NAN;
-  const auto close = line.rfind(')');
-  if (close == std::string::npos) return NAN;
-  std::istringstream fields(line.substr(close + 2));
-  std::string f;
-  unsigned long long utime = 0, stime = 0;
-  for (int i = 3; fields >> f; ++i) {  // field 3 is the state; 14 utime, 15 stime
-    if (i == 14) utime = std::stoull(f);
-    if (i == 15) {
-      stime = std::stoull(f);
-      break;
-    }
-  }
-  return static_cast<double>(utime + stime) / static_cast<double>(sysconf(_SC_CLK_TCK));
-}
-
-/// voluntary_ctxt_switches of thread `tid` of this process (how often it went to sleep); -1 when unknown.
-long task_sleeps(long tid) {
-  std::ifstream in("/proc/self/task/" + std::to_string(tid) + "/status");
-  std::string line;
-  while (tid > 0 && std::getline(in, line))
-    if (line.rfind("voluntary_ctxt_switches:", 0) == 0) return std::atol(line.c_str() + 24);
-  return -1;
+  return tid <= 0 ? NAN : proc_stat_cpu_s("/proc/self/task/" + std::to_string(tid) + "/stat");
 }
 
 struct Totals {
@@ -229,7 +203,7 @@ int main(int argc, char** argv) {
   for (int c = 0; c < clients; ++c) {
     threads.emplace_back([&, c] {
       client::WsClient ws;
-      if (!ws.connect("127.0.0.1", port).empty()) return;
+      if (!ws.connect("127.0.0.1", port)) return;
       ws.send(hello(session::Role::kSpectator));
       std::vector<double> latency[2];
       std::size_t bytes[2] = {0, 0};
@@ -253,7 +227,7 @@ int main(int argc, char** argv) {
   // The operator: flips the marker from one side of the team to the other every 0.5 s.
   threads.emplace_back([&] {
     client::WsClient ws;
-    if (!ws.connect("127.0.0.1", port).empty()) return;
+    if (!ws.connect("127.0.0.1", port)) return;
     ws.send(hello(session::Role::kOperator));
     ws.send(protocol::TakeControl{protocol::ControlAction::kAcquire, 0, 0});
     std::uint64_t epoch = 0;

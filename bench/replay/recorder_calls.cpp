@@ -27,18 +27,6 @@ using namespace flockxr;
 
 using namespace flockxr::bench;
 
-namespace {
-
-long task_sleeps(long tid) {
-  std::ifstream in("/proc/self/task/" + std::to_string(tid) + "/status");
-  std::string line;
-  while (tid > 0 && std::getline(in, line))
-    if (line.rfind("voluntary_ctxt_switches:", 0) == 0) return std::atol(line.c_str() + 24);
-  return -1;
-}
-
-}  // namespace
-
 int main(int argc, char** argv) {
   CLI::App app{"What SessionRecorder::frame() costs the session's thread."};
   double rate_hz = 60.0, duration_s = 10.0;

@@ -32,25 +32,8 @@ using namespace flockxr::bench;
 
 namespace {
 
-/// utime + stime of process `pid` [s] (/proc/<pid>/stat, clock ticks); NAN when unknown.
-double process_cpu_s(long pid) {
-  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
-  std::string line;
-  if (pid <= 0 || !std::getline(in, line)) return NAN;
-  const auto close = line.rfind(')');
-  if (close == std::string::npos) return NAN;
-  std::istringstream fields(line.substr(close + 2));
-  std::string f;
-  unsigned long long utime = 0, stime = 0;
-  for (int i = 3; fields >> f; ++i) {  // field 3 is the state; 14 utime, 15 stime
-    if (i == 14) utime = std::stoull(f);
-    if (i == 15) {
-      stime = std::stoull(f);
-      break;
-    }
-  }
-  return static_cast<double>(utime + stime) / static_cast<double>(sysconf(_SC_CLK_TCK));
-}
+/// utime + stime of process `pid` [s]; NAN when unknown.
+double process_cpu_s(long pid) { return pid <= 0 ? NAN : proc_stat_cpu_s("/proc/" + std::to_string(pid) + "/stat"); }
 
 struct Totals {
   std::mutex mutex;
@@ -81,8 +64,8 @@ int main(int argc, char** argv) {
   for (int v = 0; v < viewers; ++v) {
     threads.emplace_back([&] {
       client::WsClient ws;
-      if (const auto why = ws.connect("127.0.0.1", port); !why.empty()) {
-        std::fprintf(stderr, "flockxr-replay-viewers: %s\n", why.c_str());
+      if (const auto connected = ws.connect("127.0.0.1", port); !connected) {
+        std::fprintf(stderr, "flockxr-replay-viewers: %s\n", connected.error().reason.c_str());
         return;
       }
       protocol::Hello hello;

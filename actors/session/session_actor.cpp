@@ -224,8 +224,8 @@ session_impl::behavior_type session_fn(session_pointer self, SessionConfig confi
           return make_error(join_refusal::version_mismatch, std::move(why));
         if (hello.session != s.config.name)
           return make_error(join_refusal::no_such_session, "no session named '" + hello.session + "'");
-        if (const auto why = session::join_refusal({s.config.tokens, s.config.open_roles}, hello.role, hello.token))
-          return make_error(join_refusal::unauthorized, *why);
+        if (const auto admitted = session::admit_join({s.config.tokens, s.config.open_roles}, hello.role, hello.token); !admitted)
+          return make_error(join_refusal::unauthorized, admitted.error().reason);
         const session::MemberId id = s.next_id++;
         s.members[id] = Member{member, hello.role, display_name(s, id, hello.name), {}, static_cast<bool>(s.map)};
         self->send(member, deliver_atom::value,

@@ -55,24 +55,7 @@ double process_cpu_s() {
 }
 
 /// utime + stime of process `pid` [s] from /proc; NAN when it cannot be read.
-double pid_cpu_s(long pid) {
-  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
-  std::string line;
-  if (pid <= 0 || !std::getline(in, line)) return NAN;
-  const auto close = line.rfind(')');
-  if (close == std::string::npos) return NAN;
-  std::istringstream fields(line.substr(close + 2));
-  std::string f;
-  unsigned long long utime = 0, stime = 0;
-  for (int i = 3; fields >> f; ++i) {  // field 3 is the state; 14 utime, 15 stime
-    if (i == 14) utime = std::stoull(f);
-    if (i == 15) {
-      stime = std::stoull(f);
-      break;
-    }
-  }
-  return static_cast<double>(utime + stime) / static_cast<double>(sysconf(_SC_CLK_TCK));
-}
+double pid_cpu_s(long pid) { return pid <= 0 ? NAN : proc_stat_cpu_s("/proc/" + std::to_string(pid) + "/stat"); }
 
 void sleep_until_steady(double t) {
   const double now = steady_s();
@@ -93,7 +76,7 @@ Measured run_spectators(unsigned short port, const std::string& session, std::si
       client::WsClient ws;
       protocol::Hello hello;
       hello.session = session;
-      bool joined = ws.connect("127.0.0.1", port).empty() && ws.send(hello).empty();
+      bool joined = ws.connect("127.0.0.1", port).ok() && ws.send(hello).empty();
       std::vector<double> latency;
       std::size_t bytes = 0;
       bool closed_early = false;
@@ -142,8 +125,8 @@ struct OperatorResult {
 OperatorResult run_operator(unsigned short port, const std::string& session, Window window) {
   OperatorResult out;
   client::WsClient ws;
-  if (auto why = ws.connect("127.0.0.1", port); !why.empty()) {
-    out.problem = "the operator could not connect: " + why;
+  if (const auto connected = ws.connect("127.0.0.1", port); !connected) {
+    out.problem = "the operator could not connect: " + connected.error().reason;
     return out;
   }
   protocol::Hello hello;

@@ -3,7 +3,7 @@ find_package(Boost 1.81 REQUIRED)
 find_package(OpenSSL REQUIRED)
 add_library(flockxr_ws_client ws_client.cpp)
 target_include_directories(flockxr_ws_client PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(flockxr_ws_client PUBLIC flockxr::protocol PRIVATE Boost::headers OpenSSL::SSL OpenSSL::Crypto
+target_link_libraries(flockxr_ws_client PUBLIC flockxr::protocol flockxr::result PRIVATE Boost::headers OpenSSL::SSL OpenSSL::Crypto
   flockxr::options)
 
 find_package(CLI11 REQUIRED)

@@ -106,8 +106,8 @@ int main(int argc, char** argv) {
 
   const auto port = static_cast<unsigned short>(o.port);
   auto ws = std::make_unique<client::WsClient>();
-  if (const auto e = ws->connect(o.host, port, "/ws", o.tls); !e.empty()) {
-    std::cerr << "flockxr-client: " << e << "\n";
+  if (const auto connected = ws->connect(o.host, port, "/ws", o.tls); !connected) {
+    std::cerr << "flockxr-client: " << connected.error().reason << "\n";
     return client::kExitConnection;
   }
   const auto start = Clock::now();
@@ -122,7 +122,7 @@ int main(int argc, char** argv) {
   // A new connection and hello after the server went away; false while it is not back.
   auto rejoin = [&] {
     auto fresh = std::make_unique<client::WsClient>();
-    if (!fresh->connect(o.host, port, "/ws", o.tls).empty()) return false;
+    if (!fresh->connect(o.host, port, "/ws", o.tls)) return false;
     fresh->send(member.hello());
     ws = std::move(fresh);
     ++rejoins;

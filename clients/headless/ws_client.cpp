@@ -40,11 +40,11 @@ struct WsClient::Impl {
 WsClient::WsClient() : impl_(std::make_unique<Impl>()) { impl_->tls_context.set_verify_mode(asio::ssl::verify_none); }
 WsClient::~WsClient() { close(); }
 
-std::string WsClient::connect(const std::string& host, unsigned short port, const std::string& path, bool tls) {
+Result<void> WsClient::connect(const std::string& host, unsigned short port, const std::string& path, bool tls) {
   beast::error_code ec;
   tcp::resolver resolver(impl_->ioc);
   const auto endpoints = resolver.resolve(host, std::to_string(port), ec);
-  if (ec) return "cannot resolve " + host + ": " + ec.message();
+  if (ec) return io_error("cannot resolve " + host + ": " + ec.message());
   if (tls) impl_->ws = std::make_unique<TlsWs>(impl_->ioc, impl_->tls_context);
   else impl_->ws = std::make_unique<PlainWs>(impl_->ioc);
   std::string error;
@@ -76,7 +76,7 @@ std::string WsClient::connect(const std::string& host, unsigned short port, cons
     }
     ws.binary(true);
   });
-  if (!error.empty()) return error;
+  if (!error.empty()) return io_error(error);
   impl_->open = true;
   return {};
 }

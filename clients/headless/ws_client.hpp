@@ -1,5 +1,6 @@
 #pragma once
 
+#include "common/core/result.hpp"
 #include "protocol/messages.hpp"
 
 #include <chrono>
@@ -21,10 +22,10 @@ class WsClient {
   WsClient& operator=(const WsClient&) = delete;
 
   /// Connects to ws://host:port/path (wss:// with `tls`; the server's certificate is not
-  /// verified: the server's own self-signed one is the usual case); returns an empty string or
-  /// why it failed. Without `tls`, a handshake that got no HTTP answer (a reset, an end of
+  /// verified: the server's own self-signed one is the usual case), or says why it failed (kIo).
+  /// Without `tls`, a handshake that got no HTTP answer (a reset, an end of
   /// stream, bytes that are not HTTP) says that the server may speak TLS and that --tls exists.
-  std::string connect(const std::string& host, unsigned short port, const std::string& path = "/ws", bool tls = false);
+  Result<void> connect(const std::string& host, unsigned short port, const std::string& path = "/ws", bool tls = false);
   /// Sends one binary frame (raw bytes: tests send malformed ones too).
   std::string send(const std::vector<std::uint8_t>& bytes);
   std::string send(const protocol::ClientMessage& message);

@@ -39,20 +39,23 @@ class Rewriter {
   Result<void> append(std::span<const std::uint8_t> bytes) { return out_.append(bytes); }
 
   /// Checks a Schema against those seen (ids are unique: a second one must be identical).
-  std::optional<std::string> check_schema(const SchemaInfo& s, const std::map<std::uint16_t, SchemaInfo>& pending) const {
+  Result<void> check_schema(const SchemaInfo& s, const std::map<std::uint16_t, SchemaInfo>& pending) const {
     const SchemaInfo* seen = find(summary_.schemas(), pending, s.id);
-    if (seen != nullptr && !(*seen == s)) return "Schema " + std::to_string(s.id) + " differs from an earlier one with its id";
-    return std::nullopt;
+    if (seen != nullptr && !(*seen == s))
+      return invalid_input("Schema " + std::to_string(s.id) + " differs from an earlier one with its id");
+    return {};
   }
   /// Checks a Channel: its schema known, its id unique (or identical).
-  std::optional<std::string> check_channel(const ChannelInfo& c, const std::map<std::uint16_t, SchemaInfo>& schemas,
-                                           const std::map<std::uint16_t, ChannelInfo>& pending) const {
+  Result<void> check_channel(const ChannelInfo& c, const std::map<std::uint16_t, SchemaInfo>& schemas,
+                             const std::map<std::uint16_t, ChannelInfo>& pending) const {
     if (c.schema_id != 0 && find(summary_.schemas(), schemas, c.schema_id) == nullptr) {
-      return "Channel " + std::to_string(c.id) + " names schema " + std::to_string(c.schema_id) + ", not seen before";
+      return invalid_input("Channel " + std::to_string(c.id) + " names schema " + std::to_string(c.schema_id) +
+                           ", not seen before");
     }
     const ChannelInfo* seen = find(summary_.channels(), pending, c.id);
-    if (seen != nullptr && !(*seen == c)) return "Channel " + std::to_string(c.id) + " differs from an earlier one with its id";
-    return std::nullopt;
+    if (seen != nullptr && !(*seen == c))
+      return invalid_input("Channel " + std::to_string(c.id) + " differs from an earlier one with its id");
+    return {};
   }
   bool knows_channel(std::uint16_t id, const std::map<std::uint16_t, ChannelInfo>& pending) const {
     return find(summary_.channels(), pending, id) != nullptr;
@@ -182,7 +185,7 @@ Result<RecoverReport> recover(const std::string& in_path, const std::string& out
         auto s = decode_schema(content);
         if (!s) { step = stop_corrupt(pos, s.error().reason); break; }
         if (s->id == 0) break;  // invalid id: readers ignore it
-        if (auto bad = w.check_schema(s.value(), {})) { step = stop_corrupt(pos, *bad); break; }
+        if (auto checked = w.check_schema(s.value(), {}); !checked) { step = stop_corrupt(pos, checked.error().reason); break; }
         if (auto r = w.append(whole); !r) return r.error();
         w.summary().add_schema(s.value());
         break;
@@ -190,7 +193,7 @@ Result<RecoverReport> recover(const std::string& in_path, const std::string& out
       case Opcode::kChannel: {
         auto c = decode_channel(content);
         if (!c) { step = stop_corrupt(pos, c.error().reason); break; }
-        if (auto bad = w.check_channel(c.value(), {}, {})) { step = stop_corrupt(pos, *bad); break; }
+        if (auto checked = w.check_channel(c.value(), {}, {}); !checked) { step = stop_corrupt(pos, checked.error().reason); break; }
         if (auto r = w.append(whole); !r) return r.error();
         w.summary().add_channel(c.value());
         break;
@@ -231,11 +234,15 @@ Result<RecoverReport> recover(const std::string& in_path, const std::string& out
           if (op_in == Opcode::kSchema) {
             auto s = decode_schema(rec.value()->content);
             if (!s) bad = s.error().reason;
-            else if (s->id != 0 && !(bad = w.check_schema(s.value(), schemas))) schemas.insert_or_assign(s->id, s.value());
+            else if (s->id != 0) {
+              if (const auto checked = w.check_schema(s.value(), schemas); !checked) bad = checked.error().reason;
+              else schemas.insert_or_assign(s->id, s.value());
+            }
           } else if (op_in == Opcode::kChannel) {
             auto c = decode_channel(rec.value()->content);
             if (!c) bad = c.error().reason;
-            else if (!(bad = w.check_channel(c.value(), schemas, channels))) channels.insert_or_assign(c->id, c.value());
+            else if (const auto checked = w.check_channel(c.value(), schemas, channels); !checked) bad = checked.error().reason;
+            else channels.insert_or_assign(c->id, c.value());
           } else if (op_in == Opcode::kMessage) {
             auto m = decode_message(rec.value()->content);
             if (!m) {

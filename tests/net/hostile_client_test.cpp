@@ -34,7 +34,7 @@ std::vector<std::uint8_t> from_hex(const std::string& hex) {
 TEST_CASE("the 24-byte hello without its table before any hello gets an error and the server serves on") {
   Stack stack;
   client::WsClient attacker;
-  REQUIRE(attacker.connect("127.0.0.1", stack.port) == "");
+  REQUIRE(attacker.connect("127.0.0.1", stack.port).ok());
   REQUIRE(attacker.send(from_hex("100000004658523108000800000007000800000000000001")) == "");
   std::vector<std::uint8_t> buf;
   const auto* e = await(attacker, fb::Message::Error, buf);
@@ -47,7 +47,7 @@ TEST_CASE("the 24-byte hello without its table before any hello gets an error an
   CHECK(pong->message_as_Pong()->nonce() == 7);
 
   client::WsClient next;
-  REQUIRE(next.connect("127.0.0.1", stack.port) == "");
+  REQUIRE(next.connect("127.0.0.1", stack.port).ok());
   REQUIRE(next.send(hello(session::Role::kSpectator, "")) == "");
   CHECK(await(next, fb::Message::Welcome, buf) != nullptr);
 }
@@ -57,7 +57,7 @@ TEST_CASE("wrong-token hellos are counted and the connection is closed with the 
   net.max_refused_hellos = 5;
   Stack stack(net);
   client::WsClient guesser;
-  REQUIRE(guesser.connect("127.0.0.1", stack.port) == "");
+  REQUIRE(guesser.connect("127.0.0.1", stack.port).ok());
   std::vector<std::uint8_t> buf;
   for (int i = 0; i < 4; ++i) {
     guesser.send(hello(session::Role::kOperator, "guess" + std::to_string(i)));
@@ -76,7 +76,7 @@ TEST_CASE("wrong-token hellos are counted and the connection is closed with the 
   CHECK(guesser.closed());
 
   client::WsClient honest;  // another connection is not punished
-  REQUIRE(honest.connect("127.0.0.1", stack.port) == "");
+  REQUIRE(honest.connect("127.0.0.1", stack.port).ok());
   for (int i = 0; i < 4; ++i) {
     honest.send(hello(session::Role::kOperator, "typo"));
     REQUIRE(await(honest, fb::Message::Error, buf) != nullptr);

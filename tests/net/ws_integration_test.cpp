@@ -28,7 +28,7 @@ using test::hello;
 TEST_CASE("an operator joins, takes control and drags the team over a real socket") {
   Stack stack;
   client::WsClient c;
-  REQUIRE(c.connect("127.0.0.1", stack.port) == "");
+  REQUIRE(c.connect("127.0.0.1", stack.port).ok());
   REQUIRE(c.send(hello(session::Role::kOperator, "op")) == "");
   std::vector<std::uint8_t> buf;
   const auto* welcome = await(c, fb::Message::Welcome, buf);
@@ -67,7 +67,7 @@ TEST_CASE("an operator joins, takes control and drags the team over a real socke
 TEST_CASE("bad frames get an error with the cause and the connection survives") {
   Stack stack;
   client::WsClient c;
-  REQUIRE(c.connect("127.0.0.1", stack.port) == "");
+  REQUIRE(c.connect("127.0.0.1", stack.port).ok());
   std::vector<std::uint8_t> buf;
 
   c.send(std::vector<std::uint8_t>{1, 2, 3, 4, 5, 6, 7, 8, 9});
@@ -127,7 +127,7 @@ TEST_CASE("a flood is rate limited and a client that keeps abusing is dropped wi
   net.abuse_limit = 30;
   Stack stack(net);
   client::WsClient c;
-  REQUIRE(c.connect("127.0.0.1", stack.port) == "");
+  REQUIRE(c.connect("127.0.0.1", stack.port).ok());
   const auto ping = *protocol::encode_client(protocol::Ping{1, 0.0});
   for (int i = 0; i < 200 && !c.closed(); ++i) c.send(ping);
   std::vector<std::uint8_t> buf;
@@ -146,7 +146,7 @@ TEST_CASE("a flood is rate limited and a client that keeps abusing is dropped wi
 
 /// Joins `c` and returns its member id.
 std::uint64_t join_as(client::WsClient& c, unsigned short port, session::Role role, const std::string& token) {
-  REQUIRE(c.connect("127.0.0.1", port) == "");
+  REQUIRE(c.connect("127.0.0.1", port).ok());
   c.send(hello(role, token));
   std::vector<std::uint8_t> buf;
   const auto* w = await(c, fb::Message::Welcome, buf);
@@ -205,7 +205,7 @@ TEST_CASE("two operators and a spectator: a handover, and the holder disconnecti
 TEST_CASE("frames sent right after the hello wait for the join instead of being refused") {
   Stack stack;
   client::WsClient c;
-  REQUIRE(c.connect("127.0.0.1", stack.port) == "");
+  REQUIRE(c.connect("127.0.0.1", stack.port).ok());
   c.send(hello(session::Role::kOperator, "op"));
   c.send(protocol::TakeControl{protocol::ControlAction::kAcquire, 0, 0});  // no wait for the welcome
   std::vector<std::uint8_t> buf;
@@ -237,9 +237,9 @@ TEST_CASE("wss with a self-signed certificate made at start") {
   net.tls.self_signed = true;
   Stack stack(net);
   client::WsClient plain;
-  CHECK(plain.connect("127.0.0.1", stack.port) != "");  // no plain WebSocket on a TLS port
+  CHECK_FALSE(plain.connect("127.0.0.1", stack.port).ok());  // no plain WebSocket on a TLS port
   client::WsClient c;
-  REQUIRE(c.connect("127.0.0.1", stack.port, "/ws", true) == "");
+  REQUIRE(c.connect("127.0.0.1", stack.port, "/ws", true).ok());
   c.send(hello(session::Role::kSpectator, ""));
   std::vector<std::uint8_t> buf;
   CHECK(await(c, fb::Message::Welcome, buf) != nullptr);
@@ -249,9 +249,9 @@ TEST_CASE("wss with a self-signed certificate made at start") {
 TEST_CASE("health, status page and unknown paths over HTTP, and shutdown tells clients why") {
   Stack stack;
   client::WsClient c;
-  REQUIRE(c.connect("127.0.0.1", stack.port) == "");
+  REQUIRE(c.connect("127.0.0.1", stack.port).ok());
   client::WsClient wrong;
-  CHECK(wrong.connect("127.0.0.1", stack.port, "/nope") != "");  // only /ws upgrades
+  CHECK_FALSE(wrong.connect("127.0.0.1", stack.port, "/nope").ok());  // only /ws upgrades
   stack.web->stop("maintenance");
   std::vector<std::uint8_t> buf;
   const auto* e = await(c, fb::Message::Error, buf);

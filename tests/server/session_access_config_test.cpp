@@ -41,9 +41,9 @@ TEST_CASE("an operator token from the environment closes the admin role left emp
   unsetenv("FLOCKXR_LAB_OPERATOR_TOKEN");
   REQUIRE_MESSAGE(r.ok(), r.error().reason);
   const auto access = access_of(*r);
-  CHECK(session::join_refusal(access, session::Role::kAdmin, "").has_value());
-  CHECK(session::join_refusal(access, session::Role::kSpectator, "").has_value());
-  CHECK_FALSE(session::join_refusal(access, session::Role::kOperator, "from-env").has_value());
+  CHECK_FALSE(session::admit_join(access, session::Role::kAdmin, "").ok());
+  CHECK_FALSE(session::admit_join(access, session::Role::kSpectator, "").ok());
+  CHECK(session::admit_join(access, session::Role::kOperator, "from-env").ok());
   CHECK(server::describe_access(*r) == std::vector<std::string>{"session 'lab': every role asks its token"});
 }
 
@@ -51,7 +51,7 @@ TEST_CASE("a session lists the roles it leaves open and an unknown role is refus
   auto r = load("sessions: [{name: lab, scenario: PAPER, tokens: {operator: op, admin: root}, open: [spectator]}]\n");
   REQUIRE_MESSAGE(r.ok(), r.error().reason);
   CHECK(r->sessions[0].session.open_roles == std::set<session::Role>{session::Role::kSpectator});
-  CHECK_FALSE(session::join_refusal(access_of(*r), session::Role::kSpectator, "").has_value());
+  CHECK(session::admit_join(access_of(*r), session::Role::kSpectator, "").ok());
   CHECK(server::describe_access(*r) ==
         std::vector<std::string>{"session 'lab': open to anyone as spectator (listed open); the other roles ask their token"});
 
@@ -90,7 +90,7 @@ TEST_CASE("the default configuration closes the roles without a token once one i
   unsetenv("FLOCKXR_PAPER_OPERATOR_TOKEN");
   REQUIRE(r.ok());
   CHECK(session::open_roles(access_of(*r)).empty());
-  CHECK(session::join_refusal(access_of(*r), session::Role::kAdmin, "").has_value());
+  CHECK_FALSE(session::admit_join(access_of(*r), session::Role::kAdmin, "").ok());
 }
 
 TEST_CASE("without a configuration the one session is named after its scenario, else after the file") {

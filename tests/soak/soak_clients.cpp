@@ -64,9 +64,9 @@ const fb::Envelope* envelope_of(const std::vector<std::uint8_t>& bytes) {
 
 /// Connects and says hello; false (counted) when the server could not be reached.
 bool join(client::WsClient& ws, const Target& target, const protocol::Hello& hello, Tally& tally) {
-  if (const auto e = ws.connect(target.host, target.port); !e.empty()) {
+  if (const auto connected = ws.connect(target.host, target.port); !connected) {
     ++tally.connect_failures;
-    tally.problem("connect: " + e);
+    tally.problem("connect: " + connected.error().reason);
     return false;
   }
   ws.send(hello);

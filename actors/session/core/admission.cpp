@@ -30,14 +30,14 @@ bool any_token(const RoleAccess& access) {
   return false;
 }
 
-std::optional<std::string> join_refusal(const RoleAccess& access, Role role, std::string_view token) {
+Result<void> admit_join(const RoleAccess& access, Role role, std::string_view token) {
   if (const auto* expected = token_of(access, role)) {
-    if (same_secret(*expected, token)) return std::nullopt;
-    return std::string("wrong or missing token for the ") + to_string(role) + " role";
+    if (same_secret(*expected, token)) return {};
+    return Error{ErrorKind::kRefused, std::string("wrong or missing token for the ") + to_string(role) + " role"};
   }
-  if (!any_token(access) || access.open.contains(role)) return std::nullopt;
-  return std::string("the ") + to_string(role) +
-         " role is closed: this session asks tokens and does not list the role as open";
+  if (!any_token(access) || access.open.contains(role)) return {};
+  return Error{ErrorKind::kRefused, std::string("the ") + to_string(role) +
+                                        " role is closed: this session asks tokens and does not list the role as open"};
 }
 
 std::vector<Role> open_roles(const RoleAccess& access) {

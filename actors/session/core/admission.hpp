@@ -1,9 +1,9 @@
 #pragma once
 
+#include "common/core/result.hpp"
 #include "session/core/control_lease.hpp"
 
 #include <map>
-#include <optional>
 #include <set>
 #include <string>
 #include <string_view>
@@ -25,8 +25,8 @@ struct RoleAccess {
 /// True when at least one role has a token.
 bool any_token(const RoleAccess& access);
 
-/// Empty when a member presenting `token` may join in `role`; otherwise the reason.
-std::optional<std::string> join_refusal(const RoleAccess& access, Role role, std::string_view token);
+/// Success when a member presenting `token` may join in `role`; otherwise the reason (kRefused).
+Result<void> admit_join(const RoleAccess& access, Role role, std::string_view token);
 
 /// The roles that admit anyone, without a token, in the order spectator, operator, admin.
 std::vector<Role> open_roles(const RoleAccess& access);

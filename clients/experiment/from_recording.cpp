@@ -81,11 +81,11 @@ Result<FromRecordingReport> analyse_recording(const FromRecordingOptions& option
   std::filesystem::create_directories(options.out_dir, ec);
   if (ec) return io_error("cannot create " + options.out_dir + ": " + ec.message());
   const std::string& dir = options.out_dir;
-  if (auto e = run.write_csv(dir + "/table.csv"); !e.empty()) return io_error(e);
-  if (auto e = write_trace(dir + "/trace.csv", log); !e.empty()) return io_error(e);
+  if (auto written = run.write_csv(dir + "/table.csv"); !written) return written.error();
+  if (auto written = write_trace(dir + "/trace.csv", log); !written) return written.error();
   const RunLog none;
   const bool shared = log.condition == Condition::kShared;
-  if (auto e = write_plots(dir, *scenario, shared ? none : log, shared ? log : none); !e.empty()) return io_error(e);
+  if (auto written = write_plots(dir, *scenario, shared ? none : log, shared ? log : none); !written) return written.error();
 
   report.condition = log.condition;
   report.team_states = recording->team_state_messages();

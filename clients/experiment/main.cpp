@@ -89,8 +89,8 @@ int main(int argc, char** argv) {
       std::fflush(stdout);
       if (trace) {
         const std::string path = out_dir + "/trace_" + experiment::to_string(condition) + "_" + std::to_string(seed) + ".csv";
-        if (auto e = experiment::write_trace(path, log); !e.empty()) {
-          std::cerr << "flockxr-experiment: " << e << "\n";
+        if (const auto written = experiment::write_trace(path, log); !written) {
+          std::cerr << "flockxr-experiment: " << written.error().reason << "\n";
           return 1;
         }
       }
@@ -98,12 +98,12 @@ int main(int argc, char** argv) {
       if (seed == 1) (condition == experiment::Condition::kBaseline ? first_baseline : first_shared) = std::move(log);
     }
   }
-  if (auto e = experiment::write_tables(out_dir, baseline, shared); !e.empty()) {
-    std::cerr << "flockxr-experiment: " << e << "\n";
+  if (const auto written = experiment::write_tables(out_dir, baseline, shared); !written) {
+    std::cerr << "flockxr-experiment: " << written.error().reason << "\n";
     return 1;
   }
-  if (auto e = experiment::write_plots(out_dir, scenario, first_baseline, first_shared); !e.empty()) {
-    std::cerr << "flockxr-experiment: " << e << "\n";
+  if (const auto written = experiment::write_plots(out_dir, scenario, first_baseline, first_shared); !written) {
+    std::cerr << "flockxr-experiment: " << written.error().reason << "\n";
     return 1;
   }
   std::printf("wrote %s/table.csv, table.md, runs.csv, trajectories.svg, obstacle_distance.svg, inter_agent_distance.svg\n",

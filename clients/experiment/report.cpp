@@ -41,7 +41,7 @@ const char* kPalette[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e",
 
 }  // namespace
 
-std::string write_trace(const std::string& path, const RunLog& log) {
+Result<void> write_trace(const std::string& path, const RunLog& log) {
   std::ofstream out(path);
   out << "t_s,bar_x,bar_y,ref_x,ref_y,pc_x,pc_y,marker_x,marker_y,user_force_n,min_obstacle_m,min_pair_m";
   const std::size_t drones = log.samples.empty() ? 0 : log.samples.front().drones.size();
@@ -57,16 +57,17 @@ std::string write_trace(const std::string& path, const RunLog& log) {
     for (const auto& p : s.drones) out << "," << fmt(p.x()) << "," << fmt(p.y()) << "," << fmt(p.z());
     out << "\n";
   }
-  return out ? "" : "cannot write " + path;
+  if (!out) return io_error("cannot write " + path);
+  return {};
 }
 
-std::string write_tables(const std::string& dir, const std::vector<Metrics>& baseline, const std::vector<Metrics>& shared) {
+Result<void> write_tables(const std::string& dir, const std::vector<Metrics>& baseline, const std::vector<Metrics>& shared) {
   const MetricSummary b = summarize(baseline), s = summarize(shared);
   std::ofstream csv(dir + "/table.csv");
   csv << "metric,baseline,shared\n";
   for (std::size_t i = 0; i < kMetricNames.size(); ++i)
     csv << kMetricNames[i] << "," << fmt(b.mean[i], 4) << "," << fmt(s.mean[i], 4) << "\n";
-  if (!csv) return "cannot write " + dir + "/table.csv";
+  if (!csv) return io_error("cannot write " + dir + "/table.csv");
 
   std::ofstream runs(dir + "/runs.csv");
   runs << "condition,seed";
@@ -80,7 +81,7 @@ std::string write_tables(const std::string& dir, const std::vector<Metrics>& bas
     runs << "," << fmt(m.bar_lateral_m, 4) << "," << fmt(m.plan_lateral_m, 4) << "," << fmt(m.max_pull_offset_m, 4) << ","
          << fmt(m.min_clearance_margin_m, 4) << "," << fmt(m.takeover_delay_s, 3) << "\n";
   }
-  if (!runs) return "cannot write " + dir + "/runs.csv";
+  if (!runs) return io_error("cannot write " + dir + "/runs.csv");
 
   std::ofstream md(dir + "/table.md");
   const bool several = baseline.size() > 1;
@@ -96,11 +97,11 @@ std::string write_tables(const std::string& dir, const std::vector<Metrics>& bas
   }
   md << "\n" << baseline.size() << " run(s) per condition" << (several ? " (mean ± standard deviation over seeds of sensor noise)" : "")
      << ". Paper: one run each, one real and two simulated drones.\n";
-  if (!md) return "cannot write " + dir + "/table.md";
-  return "";
+  if (!md) return io_error("cannot write " + dir + "/table.md");
+  return {};
 }
 
-std::string write_plots(const std::string& dir, const sim::Scenario& sc, const RunLog& base, const RunLog& shared) {
+Result<void> write_plots(const std::string& dir, const sim::Scenario& sc, const RunLog& base, const RunLog& shared) {
   const RunLog* runs[2] = {&base, &shared};
   const char* names[2] = {"baseline (J_usr off)", "shared control (J_usr on)"};
 
@@ -145,11 +146,11 @@ std::string write_plots(const std::string& dir, const sim::Scenario& sc, const R
     p.dot(sc.goal.head<2>(), "#000", "G");
     if (c == 1) p.colorbar(0.0, fmax, "|F_usr| [N]");
   }
-  if (!traj.write(dir + "/trajectories.svg")) return "cannot write " + dir + "/trajectories.svg";
+  if (!traj.write(dir + "/trajectories.svg")) return io_error("cannot write " + dir + "/trajectories.svg");
 
   // Distances over time.
   auto time_plot = [&](const std::string& file, const std::string& title, bool pairs, double reference,
-                       const std::string& reference_label) {
+                       const std::string& reference_label) -> Result<void> {
     double tmax = 1.0, vmax = 0.5;
     for (const RunLog* r : runs)
       for (const Sample& s : r->samples) {
@@ -176,12 +177,13 @@ std::string write_plots(const std::string& dir, const sim::Scenario& sc, const R
       }
       if (reference > 0) p.hline(reference, "#555", reference_label);
     }
-    return fig.write(dir + "/" + file) ? std::string() : "cannot write " + dir + "/" + file;
+    if (!fig.write(dir + "/" + file)) return io_error("cannot write " + dir + "/" + file);
+    return {};
   };
-  if (auto e = time_plot("obstacle_distance.svg", "Distance of each drone to the nearest obstacle (smoothed over 50 samples)",
-                         false, 0.0, "");
-      !e.empty())
-    return e;
+  if (auto written = time_plot("obstacle_distance.svg", "Distance of each drone to the nearest obstacle (smoothed over 50 samples)",
+                               false, 0.0, "");
+      !written)
+    return written;
   return time_plot("inter_agent_distance.svg", "Inter-agent distances (smoothed over 50 samples)", true,
                    sc.control.team.desired_distance_m, "d_ref");
 }

@@ -65,7 +65,7 @@ struct Outputs {
   /// Writes the metrics and prints their line; the error when the file cannot be written.
   Result<void> finish(const std::string& metrics_path) const {
     if (!metrics) return {};
-    if (const auto e = metrics->write_csv(metrics_path); !e.empty()) return io_error(e);
+    if (auto written = metrics->write_csv(metrics_path); !written) return written.error();
     const auto m = metrics->metrics();
     std::printf("metrics: %zu samples, distance %.2f m, time %.1f s, min obstacle %.2f m, min inter-agent %.2f m, "
                 "mean |F_usr| %.2f N -> %s\n",

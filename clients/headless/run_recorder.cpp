@@ -33,13 +33,14 @@ void RunRecorder::add(double time_s, const std::vector<Eigen::Vector3d>& drones,
 
 experiment::Metrics RunRecorder::metrics() const { return experiment::compute_metrics(log_); }
 
-std::string RunRecorder::write_csv(const std::string& path) const {
+Result<void> RunRecorder::write_csv(const std::string& path) const {
   std::ofstream out(path);
-  if (!out) return "cannot write " + path;
+  if (!out) return io_error("cannot write " + path);
   const auto v = experiment::values(metrics());
   out << "metric,value\n";
   for (std::size_t i = 0; i < v.size(); ++i) out << experiment::kMetricNames[i] << "," << v[i] << "\n";
-  return out ? "" : "cannot write " + path;
+  if (!out) return io_error("cannot write " + path);
+  return {};
 }
 
 }  // namespace flockxr::client

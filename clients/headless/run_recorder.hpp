@@ -1,5 +1,6 @@
 #pragma once
 
+#include "common/core/result.hpp"
 #include "metrics.hpp"
 #include "sim/scenario/scenario.hpp"
 
@@ -31,8 +32,8 @@ class RunRecorder {
   /// The metrics of the run so far (the run's duration as time to goal when not reached).
   experiment::Metrics metrics() const;
 
-  /// Writes `metric,value` rows (the names of table.csv); the error, or empty.
-  std::string write_csv(const std::string& path) const;
+  /// Writes `metric,value` rows (the names of table.csv), or fails (kIo) naming the file.
+  Result<void> write_csv(const std::string& path) const;
 
  private:
   const sim::Scenario& scenario_;

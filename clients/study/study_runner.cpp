@@ -25,7 +25,8 @@ RunResult fly(const Job& job) {
   const auto log = experiment::run_mission(job.scenario, job.condition, job.seed, options);
 
   RunResult r;
-  if (!job.trace_path.empty()) r.error = experiment::write_trace(job.trace_path, log);
+  if (!job.trace_path.empty())
+    if (const auto written = experiment::write_trace(job.trace_path, log); !written) r.error = written.error().reason;
   r.group = job.group;
   r.scene = job.scene.index;
   r.kind = job.scene.kind;

@@ -48,7 +48,7 @@ TEST_CASE("a run seen over the wire gives the experiment's metrics and stops at 
   CHECK(m.min_clearance_margin_m == doctest::Approx(0.7));
 
   const std::string path = "run_recorder_test_metrics.csv";
-  REQUIRE(run.write_csv(path).empty());
+  REQUIRE(run.write_csv(path).ok());
   std::ifstream in(path);
   std::stringstream text;
   text << in.rdbuf();
@@ -65,5 +65,5 @@ TEST_CASE("a run that never reaches the goal reports its duration and 0") {
   CHECK(!run.reached_goal());
   CHECK(run.metrics().reached_goal == 0.0);
   CHECK(run.metrics().time_to_goal_s == doctest::Approx(2.0));
-  CHECK(run.write_csv("/nonexistent-dir/x.csv") == "cannot write /nonexistent-dir/x.csv");
+  CHECK(run.write_csv("/nonexistent-dir/x.csv").error().reason == "cannot write /nonexistent-dir/x.csv");
 }

@@ -159,7 +159,7 @@ TEST_CASE("a recorded flight gives the table RunRecorder gives for the same team
     expected.add(s.time_s, {f(s.drones[0].position), f(s.drones[1].position)}, f(s.barycenter), f(s.migration_point),
                  Vector3d::Zero(), f(s.user_force_n).norm());
   }
-  REQUIRE(expected.write_csv(dir / "expected.csv").empty());
+  REQUIRE(expected.write_csv(dir / "expected.csv").ok());
   CHECK(read_text(dir / "out/table.csv") == read_text(dir / "expected.csv"));
   CHECK(read_text(dir / "out/table.csv").find("reached_goal,1\n") != std::string::npos);
 

@@ -220,8 +220,8 @@ session_impl::behavior_type session_fn(session_pointer self, SessionConfig confi
   return {
       [self](join_atom, const member_actor& member, const protocol::Hello& hello) -> caf::result<session::MemberId> {
         auto& s = self->state;
-        if (auto why = protocol::version_mismatch(hello.protocol_version); !why.empty())
-          return make_error(join_refusal::version_mismatch, std::move(why));
+        if (const auto understood = protocol::check_version(hello.protocol_version); !understood)
+          return make_error(join_refusal::version_mismatch, understood.error().reason);
         if (hello.session != s.config.name)
           return make_error(join_refusal::no_such_session, "no session named '" + hello.session + "'");
         if (const auto admitted = session::admit_join({s.config.tokens, s.config.open_roles}, hello.role, hello.token); !admitted)

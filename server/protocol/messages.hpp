@@ -1,5 +1,6 @@
 #pragma once
 
+#include "common/core/result.hpp"
 #include "map/core/change_journal.hpp"
 #include "session/core/control_lease.hpp"
 
@@ -17,11 +18,12 @@ namespace flockxr::protocol {
 /// The protocol version this build speaks (Envelope.protocol_version).
 inline constexpr std::uint16_t kProtocolVersion = 1;
 
-/// Empty when a hello of protocol `version` is understood here; otherwise why not (the reason
-/// of a VersionMismatch refusal).
-inline std::string version_mismatch(std::uint16_t version) {
+/// Success when a hello of protocol `version` is understood here; otherwise why not (kUnsupported,
+/// the reason of a VersionMismatch refusal).
+inline Result<void> check_version(std::uint16_t version) {
   if (version == kProtocolVersion) return {};
-  return "protocol version " + std::to_string(version) + " is not the server's " + std::to_string(kProtocolVersion);
+  return Error{ErrorKind::kUnsupported,
+               "protocol version " + std::to_string(version) + " is not the server's " + std::to_string(kProtocolVersion)};
 }
 
 /// Error codes on the wire (schema/flockxr.fbs ErrorCode).

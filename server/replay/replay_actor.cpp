@@ -96,8 +96,8 @@ replay_impl::behavior_type replay_fn(replay_pointer self, ReplayConfig config, s
   return {
       [=](actors::join_atom, const actors::member_actor& member, const protocol::Hello& hello) -> caf::result<session::MemberId> {
         auto& s = *state;
-        if (auto why = protocol::version_mismatch(hello.protocol_version); !why.empty())
-          return actors::make_error(actors::join_refusal::version_mismatch, std::move(why));
+        if (const auto understood = protocol::check_version(hello.protocol_version); !understood)
+          return actors::make_error(actors::join_refusal::version_mismatch, understood.error().reason);
         const session::MemberId id = s.next_id++;
         self->send(member, actors::deliver_atom::value,
                    actors::WireFrame{protocol::encode_welcome({s.config.name, session::Role::kSpectator, id, 0.0})});

@@ -4,7 +4,7 @@
 // self-signed certificate (what a headset needs for WebXR) the page works the same.
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
-import { launchBrowser, openApp, startServer, summary, waitForSummary } from './support.mjs';
+import { launchBrowser, openApp, serverAndBrowser, startServer, summary, waitForSummary } from './support.mjs';
 
 test('a reconnecting banner while the server is gone, and a rejoin when it is back', async (t) => {
   let server = await startServer();
@@ -30,10 +30,7 @@ test('a reconnecting banner while the server is gone, and a rejoin when it is ba
 });
 
 test('goal mode: a click on the ground sets the final goal for every member', async (t) => {
-  const server = await startServer();
-  t.after(() => server.stop());
-  const browser = await launchBrowser();
-  t.after(() => browser.close());
+  const { server, browser } = await serverAndBrowser(t);
   const op = await openApp(browser, server.url, { role: 'operator', name: 'setter' });
   const watcher = await openApp(browser, server.url, { role: 'spectator', name: 'watcher' });
   await waitForSummary(op.page, (s) => s.memberId !== null && s.goalVisible, 'joined with the goal', 20000, op.logs);
@@ -49,11 +46,8 @@ test('goal mode: a click on the ground sets the final goal for every member', as
 });
 
 test('over https and wss with a self-signed certificate the page joins and shows the team', async (t) => {
-  const server = await startServer(['--tls-self-signed']);
-  t.after(() => server.stop());
+  const { server, browser } = await serverAndBrowser(t, ['--tls-self-signed']);
   assert.match(server.url, /^https:/);
-  const browser = await launchBrowser();
-  t.after(() => browser.close());
   const { page, logs } = await openApp(browser, server.url, { role: 'spectator', name: 'secure' }, { ignoreHTTPSErrors: true });
   const s = await waitForSummary(page, (n) => n.connection === 'open' && n.memberId !== null && n.drones === 3 && n.voxels > 0, 'joined over wss', 30000, logs);
   assert.equal(s.badFrames, 0);

@@ -3,13 +3,10 @@
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
 import { join } from 'node:path';
-import { artifacts, distance, launchBrowser, openApp, startServer, summary, waitForSummary } from './support.mjs';
+import { artifacts, distance, openApp, serverAndBrowser, summary, waitForSummary } from './support.mjs';
 
 test('dragging the marker pulls the team toward it', async (t) => {
-  const server = await startServer();
-  t.after(() => server.stop());
-  const browser = await launchBrowser();
-  t.after(() => browser.close());
+  const { server, browser } = await serverAndBrowser(t);
   const { page, logs } = await openApp(browser, server.url, { role: 'operator', name: 'desk' });
   await waitForSummary(page, (s) => s.connection === 'open' && s.memberId !== null && s.drones === 3, 'joined with drones', 20000, logs);
 

@@ -5,7 +5,7 @@
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
 import { join } from 'node:path';
-import { artifacts, launchBrowser, openApp, startServer, waitForSummary } from './support.mjs';
+import { artifacts, openApp, serverAndBrowser, waitForSummary } from './support.mjs';
 
 const rgb = (hex) => [1, 3, 5].map((i) => parseInt(hex.slice(i, i + 2), 16));
 /// CIE L*a*b* (D65) of an sRGB triple, and the CIE76 colour difference: about 2 is just
@@ -48,10 +48,7 @@ const patch = (page, x, y, r) =>
   );
 
 test('no voxel takes the marker\'s colour, and the ground voxels are quiet', async (t) => {
-  const server = await startServer();
-  t.after(() => server.stop());
-  const browser = await launchBrowser();
-  t.after(() => browser.close());
+  const { server, browser } = await serverAndBrowser(t);
   const { page, logs } = await openApp(browser, server.url, { role: 'operator', name: 'finder' });
   await waitForSummary(page, (s) => s.memberId !== null && s.drones === 3, 'joined', 20000, logs);
 

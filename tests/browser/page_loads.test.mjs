@@ -3,13 +3,10 @@
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
 import { join } from 'node:path';
-import { artifacts, canvasStats, launchBrowser, openApp, startServer, waitForSummary } from './support.mjs';
+import { artifacts, canvasStats, openApp, serverAndBrowser, waitForSummary } from './support.mjs';
 
 test('the page shows drones, voxels and a plan from the real server', async (t) => {
-  const server = await startServer();
-  t.after(() => server.stop());
-  const browser = await launchBrowser();
-  t.after(() => browser.close());
+  const { server, browser } = await serverAndBrowser(t);
   const { page, logs } = await openApp(browser, server.url, { role: 'spectator', name: 'viewer' });
   const s = await waitForSummary(page, (s) => s.connection === 'open' && s.memberId !== null && s.drones === 3 && s.voxels > 50 && s.planPoints > 1 && s.goalVisible, 'drones, voxels, a plan and the goal', 30000, logs);
   assert.match(await page.textContent('#hud-xr'), /desktop mode/, 'no headset: the note says desktop mode');

@@ -3,13 +3,10 @@
 // holder grants; each sees the other's marker.
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
-import { launchBrowser, openApp, startServer, summary, waitForSummary } from './support.mjs';
+import { openApp, serverAndBrowser, summary, waitForSummary } from './support.mjs';
 
 test('a spectator cannot move the team', async (t) => {
-  const server = await startServer();
-  t.after(() => server.stop());
-  const browser = await launchBrowser();
-  t.after(() => browser.close());
+  const { server, browser } = await serverAndBrowser(t);
   const { page, logs } = await openApp(browser, server.url, { role: 'spectator', name: 'watcher' });
   await waitForSummary(page, (s) => s.connection === 'open' && s.memberId !== null && s.drones === 3, 'joined', 20000, logs);
   assert.equal(await page.isVisible('#btn-take'), false, 'no take button for spectators');
@@ -29,10 +26,7 @@ test('a spectator cannot move the team', async (t) => {
 });
 
 test('control passes between two operators by a granted takeover', async (t) => {
-  const server = await startServer();
-  t.after(() => server.stop());
-  const browser = await launchBrowser();
-  t.after(() => browser.close());
+  const { server, browser } = await serverAndBrowser(t);
   const a = await openApp(browser, server.url, { role: 'operator', name: 'alice' });
   const b = await openApp(browser, server.url, { role: 'operator', name: 'bob' });
   const sa = await waitForSummary(a.page, (s) => s.memberId !== null && s.drones === 3, 'alice joined', 20000, a.logs);

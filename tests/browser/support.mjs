@@ -58,6 +58,16 @@ export async function startServer(args = [], { port = 0 } = {}) {
   return { url, child, stop, output: () => output };
 }
 
+/// A server started with `args` (as startServer) and a browser, both ended when test `t` ends:
+/// the setup of nearly every browser test.
+export async function serverAndBrowser(t, args = []) {
+  const server = await startServer(args);
+  t.after(() => server.stop());
+  const browser = await launchBrowser();
+  t.after(() => browser.close());
+  return { server, browser };
+}
+
 export async function launchBrowser() {
   return chromium.launch({
     executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',

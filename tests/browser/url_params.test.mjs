@@ -10,7 +10,7 @@ import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { artifacts, launchBrowser, openApp, startServer, summary, waitForSummary } from './support.mjs';
+import { artifacts, openApp, serverAndBrowser, summary, waitForSummary } from './support.mjs';
 
 const here = dirname(fileURLToPath(import.meta.url));
 const scenario = resolve(here, '../../deploy/scenarios/paper.yaml');
@@ -26,10 +26,7 @@ async function follow(page, selector) {
 const panel = (page) => page.evaluate(() => ({ title: document.getElementById('problems-title').textContent, text: document.getElementById('problems').innerText, links: [...document.querySelectorAll('#problems a')].map((a) => ({ label: a.textContent, href: a.href })) }));
 
 test('a wrong role or an unknown session is shown with what is valid, and nothing joins', async (t) => {
-  const server = await startServer();
-  t.after(() => server.stop());
-  const browser = await launchBrowser();
-  t.after(() => browser.close());
+  const { server, browser } = await serverAndBrowser(t);
 
   // ?role=pilot: before, the page joined as a spectator without a word.
   const pilot = await openApp(browser, server.url, { role: 'pilot', name: 'newcomer' });
@@ -67,10 +64,7 @@ test('a wrong role or an unknown session is shown with what is valid, and nothin
 });
 
 test('every malformed parameter is listed at once', async (t) => {
-  const server = await startServer();
-  t.after(() => server.stop());
-  const browser = await launchBrowser();
-  t.after(() => browser.close());
+  const { server, browser } = await serverAndBrowser(t);
   const params = { role: 'Operator', name: '', ws: 'http://127.0.0.1:1/ws', align: '1,2', antialias: 'yes', roel: 'spectator' };
   const { page, logs } = await openApp(browser, server.url, params);
   const s = await waitForSummary(page, (x) => x.problemsShown, 'the problems panel', 10000, logs);
@@ -96,10 +90,7 @@ test("the server's refusal of the hello is shown as it is, and the page stops th
   t.after(() => rmSync(dir, { recursive: true, force: true }));
   const config = join(dir, 'server.yaml');
   writeFileSync(config, `lease:\n  stale_after_s: 10.0\nsessions:\n  - name: paper\n    scenario: ${scenario}\n    tokens:\n      operator: "s3cret"\n    open: [spectator]\n`);
-  const server = await startServer(['--config', config]);
-  t.after(() => server.stop());
-  const browser = await launchBrowser();
-  t.after(() => browser.close());
+  const { server, browser } = await serverAndBrowser(t, ['--config', config]);
 
   const op = await openApp(browser, server.url, { role: 'operator', name: 'no-token' });
   const s = await waitForSummary(op.page, (x) => x.connection === 'refused', 'the refusal', 15000, op.logs);

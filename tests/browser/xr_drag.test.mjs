@@ -6,7 +6,7 @@ import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { test } from 'node:test';
-import { artifacts, distance, iwerScript, launchBrowser, openApp, startServer, summary, waitForSummary } from './support.mjs';
+import { artifacts, distance, iwerScript, launchBrowser, openApp, serverAndBrowser, summary, waitForSummary } from './support.mjs';
 
 const installQuest3 = `${readFileSync(iwerScript, 'utf8')}
 window.__iwer = new IWER.XRDevice(IWER.metaQuest3);
@@ -34,10 +34,7 @@ async function controllerTo(page, p) {
 }
 
 test('an emulated Quest 3 grabs the marker and drags the team', async (t) => {
-  const server = await startServer();
-  t.after(() => server.stop());
-  const browser = await launchBrowser();
-  t.after(() => browser.close());
+  const { server, browser } = await serverAndBrowser(t);
   const { page, logs } = await openApp(browser, server.url, { role: 'operator', name: 'quest' }, { initScripts: [installQuest3] });
   await waitForSummary(page, (s) => s.connection === 'open' && s.memberId !== null && s.drones === 3, 'joined', 20000, logs);
   await page.waitForSelector('#VRButton', { timeout: 10000 });

@@ -3,7 +3,7 @@
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
 import { join } from 'node:path';
-import { artifacts, distance, openApp, serverAndBrowser, summary, waitForSummary } from './support.mjs';
+import { artifacts, distance, dragMouse, openApp, serverAndBrowser, summary, waitForSummary } from './support.mjs';
 
 test('dragging the marker pulls the team toward it', async (t) => {
   const { server, browser } = await serverAndBrowser(t);
@@ -17,13 +17,7 @@ test('dragging the marker pulls the team toward it', async (t) => {
   // Drag the marker from the barycentre 1.5 m along +x, on the horizontal plane.
   const from = await page.evaluate(() => window.__flockxr.screenOf('marker'));
   const to = await page.evaluate((b) => window.__flockxr.screenOfInertial(b.x + 1.5, b.y, b.z), start);
-  await page.mouse.move(from.x, from.y);
-  await page.mouse.down();
-  for (let i = 1; i <= 15; ++i) {
-    await page.mouse.move(from.x + ((to.x - from.x) * i) / 15, from.y + ((to.y - from.y) * i) / 15);
-    await page.waitForTimeout(30);
-  }
-  await page.mouse.up();
+  await dragMouse(page, from, to, 15);
 
   const dropped = await summary(page);
   assert.ok(dropped.marker, 'the marker stands where it was dropped');

@@ -5,7 +5,7 @@
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
 import { join } from 'node:path';
-import { artifacts, openApp, serverAndBrowser, waitForSummary } from './support.mjs';
+import { artifacts, dragMouse, openApp, serverAndBrowser, waitForSummary } from './support.mjs';
 
 const rgb = (hex) => [1, 3, 5].map((i) => parseInt(hex.slice(i, i + 2), 16));
 /// CIE L*a*b* (D65) of an sRGB triple, and the CIE76 colour difference: about 2 is just
@@ -70,13 +70,7 @@ test('no voxel takes the marker\'s colour, and the ground voxels are quiet', asy
   const b = held.barycenter;
   const from = await page.evaluate(() => window.__flockxr.screenOf('marker'));
   const to = await page.evaluate((p) => window.__flockxr.screenOfInertial(p.x + 0.6, p.y - 1.6, p.z), b);
-  await page.mouse.move(from.x, from.y);
-  await page.mouse.down();
-  for (let i = 1; i <= 10; ++i) {
-    await page.mouse.move(from.x + ((to.x - from.x) * i) / 10, from.y + ((to.y - from.y) * i) / 10);
-    await page.waitForTimeout(30);
-  }
-  await page.mouse.up();
+  await dragMouse(page, from, to, 10);
   await waitForSummary(page, (s) => s.marker !== null, 'the marker dropped', 5000, logs);
   await page.waitForTimeout(100);
   const at = await page.evaluate(() => window.__flockxr.screenOf('marker'));

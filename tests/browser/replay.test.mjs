@@ -12,7 +12,7 @@ import { execFileSync, spawn } from 'node:child_process';
 import { copyFileSync, mkdtempSync, readdirSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { artifacts, launchBrowser, openApp, startServer, summary, waitForSummary } from './support.mjs';
+import { artifacts, dragMouse, launchBrowser, openApp, startServer, summary, waitForSummary } from './support.mjs';
 
 const { FLOCKXR_SERVER: serverBinary, FLOCKXR_CLIENT: clientBinary, FLOCKXR_SCENARIOS: scenarios } = process.env;
 
@@ -142,13 +142,7 @@ test('a recording replays in the page: the timeline seeks, and the drones are wh
   const thumb = 8; // half the thumb's width [px]: its centre at 0 and at the end
   const xOf = (s) => box.x + thumb + ((box.width - 2 * thumb) * s) / duration;
   const seeksBefore = start.seeksSent;
-  await page.mouse.move(xOf(0), y);
-  await page.mouse.down();
-  for (let i = 1; i <= 20; ++i) {
-    await page.mouse.move(xOf(0) + ((xOf(duration / 2) - xOf(0)) * i) / 20, y);
-    await page.waitForTimeout(60);
-  }
-  await page.mouse.up();
+  await dragMouse(page, { x: xOf(0), y }, { x: xOf(duration / 2), y }, 20, 60);
   const middle = duration / 2;
   const sought = await waitForSummary(page, (s) => Math.abs(s.replay.positionS - middle) < 1 && !s.timeline.dragging, 'the status at the middle', 10000, logs);
   assert.ok(sought.seeksSent >= seeksBefore + 2, `seeks while dragging and on release: ${sought.seeksSent - seeksBefore}`);

@@ -101,6 +101,18 @@ export async function openApp(browser, url, params = {}, { initScripts = [], vie
   return { page, context, logs };
 }
 
+/// Drags the mouse from `from` to `to` (page pixels) in `steps` moves `pauseMs` apart, as a hand
+/// does (the page sees every step), and releases it there.
+export async function dragMouse(page, from, to, steps, pauseMs = 30) {
+  await page.mouse.move(from.x, from.y);
+  await page.mouse.down();
+  for (let i = 1; i <= steps; ++i) {
+    await page.mouse.move(from.x + ((to.x - from.x) * i) / steps, from.y + ((to.y - from.y) * i) / steps);
+    await page.waitForTimeout(pauseMs);
+  }
+  await page.mouse.up();
+}
+
 export const summary = (page) => page.evaluate(() => window.__flockxr.summary());
 
 /// Polls the page's summary until `predicate` holds; fails with the last summary and logs.

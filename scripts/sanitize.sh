@@ -27,8 +27,9 @@ common=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 
 # The tests of each suite (ctest -R, minus -E); what they run is built by the targets
 # flockxr_sanitize_asan and flockxr_sanitize_tsan (tests/CMakeLists.txt).
 asan_tests='^(map|planner|control|sim|session|protocol|drone link|drone profile|client|study|server|actors|net):'
-# Not run: the study end to end (flockxr-study, not a loopback test).
-asan_excluded='^study: both conditions'
+# Not run: the programs flown end to end by shell tests, which the sanitizer targets do not
+# build (flockxr-study's family and own-scene runs, the demo script's server and client).
+asan_excluded='^study: (shared control reaches the goal on every class|a scenario.s own scene)|^net: the demo flies'
 tsan_tests='^actors:'
 
 export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:strict_init_order=1:check_initialization_order=1"
